@@ -1,0 +1,37 @@
+#pragma once
+// The activity interface of the thesis (Appendix A.1), SPEC §4.
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "relact/Params.h"
+#include "relact/State.h"
+
+namespace relact {
+
+struct Activity {
+  /// The fact that started this activity, printed without its parameters: "(Control pos endeff objA)".
+  std::string fact;
+  /// Seconds since the activity started (sum of the dt passed to activitySpinnerStep).
+  double activityTime = 0.0;
+  /// The fact's symbols: {"Control", "pos", "endeff", "objA"}.
+  std::vector<std::string> symbols;
+  /// The fact's parameter block.
+  Params params;
+  /// Current state; change it with ActivityS::changeState so the relational state follows.
+  std::atomic<int> statenum{CONFIGURE};
+
+  Activity() = default;
+  Activity(const Activity&) = delete;
+  Activity& operator=(const Activity&) = delete;
+  virtual ~Activity() = default;
+
+  /// Called once after the fact, symbols and params are attached.
+  virtual void configure() {}
+  /// Called for every live activity on Ctrl+C (signum 2 == ABORT), on the kernel's thread.
+  virtual void interruptHandler(int signum) { (void)signum; }
+  /// Called every tick while the activity's fact holds.
+  virtual void activitySpinnerStep(double dt) { (void)dt; }
+};
+
+}  // namespace relact

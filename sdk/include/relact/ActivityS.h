@@ -1,0 +1,100 @@
+#pragma once
+// The base class for new activities (thesis Appendix A.2): state changes that the relational
+// state follows, and helpers to set, remove and query facts and to reach the world.
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "relact/Activity.h"
+#include "relact/ActivityContext.h"
+#include "relact/ActivityException.h"
+#include "relact/World.h"
+
+namespace relact {
+
+namespace internal {
+template <class T>
+class ActivityInstanceImpl;
+}
+
+struct ActivityS : Activity {
+  ActivityS() = default;
+
+  /// Replaces this activity's state fact by the one for newStatenum.
+  void changeState(int newStatenum) { changeState(newStatenum, std::string()); }
+  /// As above, with a message stored as the state fact's msg parameter.
+  void changeState(int newStatenum, const std::string& message) {
+    std::lock_guard<std::mutex> lock(stateMutex_);
+    statenum = newStatenum;
+    if (context_) context_->setState(newStatenum, message);
+  }
+  /// "abort KOMO" for state 2 of the activity (KOMO); "s243 KOMO" for a user state.
+  std::string getStateString(int num) const {
+    const char* name = stateNameOrNull(num);
+    std::string out = name ? name : "s" + std::to_string(num);
+    for (const auto& s : symbols) out += " " + s;
+    return out;
+  }
+  /// The activity's type name, the fact's first symbol.
+  const std::string& name() const { return symbols.front(); }
+
+  /// The default handler aborts: Ctrl+C is SIGINT == 2 == ABORT.
+  void interruptHandler(int signum) override {
+    (void)signum;
+    changeState(ABORT);
+  }
+
+  /// Adds a fact, or removes it when the text ends in '!'.
+  void setFact(const std::string& text) { check(context().applyFact(text)); }
+  void removeFact(const std::string& text) { setFact(text + "!"); }
+  bool isTrue(const std::string& text) {
+    std::string error;
+    int t = context().truth(text, &error);
+    check(error);
+    return t == 1;
+  }
+  /// Facts matching a pattern such as "(pose ?X)" or "(on _ table)", printed.
+  std::vector<std::string> query(const std::string& pattern) {
+    std::string error;
+    auto out = context().query(pattern, &error);
+    check(error);
+    return out;
+  }
+
+  bool hasWorld() { return context().world() != nullptr; }
+  World& world() {
+    World* w = context().world();
+    if (!w) throw ActivityException(name() + ": the scenario has no world");
+    return *w;
+  }
+  Robot& robot() {
+    Robot* r = world().robot();
+    if (!r) throw ActivityException(name() + ": the world has no robot");
+    return *r;
+  }
+  double time() const { return context_ ? context_->time() : 0.0; }
+  /// An input file named in a parameter, relative to the scenario file.
+  std::string inputPath(const std::string& p) const { return context().resolvePath(p, false); }
+  /// An output file, relative to the run's output folder (relact run --out).
+  std::string outputPath(const std::string& p) const { return context().resolvePath(p, true); }
+  void log(const std::string& message, LogLevel level = LogLevel::Info) {
+    if (context_) context_->log(level, message);
+  }
+
+ protected:
+  ActivityContext& context() const {
+    if (!context_) throw ActivityException("activity is not attached to a kernel yet");
+    return *context_;
+  }
+
+ private:
+  template <class T>
+  friend class internal::ActivityInstanceImpl;
+  static void check(const std::string& error) {
+    if (!error.empty()) throw ActivityException(error);
+  }
+  ActivityContext* context_ = nullptr;
+  std::mutex stateMutex_;
+};
+
+}  // namespace relact

@@ -1,0 +1,110 @@
+#pragma once
+// Kinematics for planners, Pinocchio-style: an immutable KinematicModel (built once from the
+// URDF by the kernel) and a preallocated KinematicData workspace per thread.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "relact/Shapes.h"
+
+namespace relact {
+
+enum class JointType { Revolute, Continuous, Prismatic, Fixed };
+
+/// One joint of the kinematic tree. The child link's frame is
+/// parentLinkFrame * origin * motion(axis, q[qIndex]).
+struct KinematicJoint {
+  std::string name;
+  JointType type = JointType::Fixed;
+  int parentLink = -1;  ///< index into links; -1 for the root
+  int childLink = -1;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  int qIndex = -1;  ///< -1 for fixed joints
+  double lower = 0, upper = 0, velocity = 0, effort = 0;
+};
+
+/// A collision primitive attached to a link: a sphere (a == b) or a capsule from a to b,
+/// both points in the link frame.
+struct CollisionBody {
+  int link = -1;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+/// A named point on a link (a link's origin, or an alias like `endeff` from the scenario).
+struct KinematicFrame {
+  std::string name;
+  int link = -1;
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+};
+
+struct KinematicData;
+
+class KinematicModel {
+ public:
+  /// Links are ordered so that a joint's parent link comes before its child link;
+  /// link 0 is the root, fixed to the world at `basePose`.
+  KinematicModel(std::vector<std::string> links, std::vector<KinematicJoint> joints,
+                 std::vector<CollisionBody> collision, Eigen::Isometry3d basePose);
+
+  int dof() const { return dof_; }
+  const std::vector<std::string>& linkNames() const { return links_; }
+  const std::vector<KinematicJoint>& joints() const { return joints_; }
+  /// Names of the moving joints, in q order.
+  const std::vector<std::string>& jointNames() const { return jointNames_; }
+  const Eigen::VectorXd& lowerLimits() const { return lower_; }
+  const Eigen::VectorXd& upperLimits() const { return upper_; }
+  const Eigen::VectorXd& velocityLimits() const { return velocity_; }
+  const Eigen::VectorXd& effortLimits() const { return effort_; }
+  const std::vector<CollisionBody>& collisionBodies() const { return collision_; }
+  const Eigen::Isometry3d& basePose() const { return base_; }
+
+  /// Adds a named frame (alias) on a link; returns its id. Link names are frames already.
+  int addFrame(const std::string& name, int link, const Eigen::Isometry3d& offset);
+  /// Frame id of a link name or alias, -1 if unknown.
+  int frameId(const std::string& name) const;
+  const KinematicFrame& frame(int id) const { return frames_.at(id); }
+  int frameCount() const { return static_cast<int>(frames_.size()); }
+
+  KinematicData createData() const;
+
+  /// Fills data.linkPose (world frame) for configuration q (size dof()).
+  void forwardKinematics(const Eigen::VectorXd& q, KinematicData& data) const;
+  /// World pose of a frame after forwardKinematics.
+  Eigen::Isometry3d framePose(const KinematicData& data, int frame) const;
+  /// 3 x dof Jacobian of the world position of `pointInLink` (link coordinates) on `link`.
+  void pointJacobian(const KinematicData& data, int link, const Eigen::Vector3d& pointInLink,
+                     Eigen::Ref<Eigen::MatrixXd> J) const;
+  /// 3 x dof position Jacobian of a frame's origin.
+  void framePositionJacobian(const KinematicData& data, int frame,
+                             Eigen::Ref<Eigen::MatrixXd> J) const;
+
+  /// Signed distance between collision body `body` and `object` (negative when penetrating),
+  /// and its gradient with respect to q (size dof()).
+  double distance(const KinematicData& data, int body, const ObjectInfo& object,
+                  Eigen::Ref<Eigen::VectorXd> gradient) const;
+
+ private:
+  std::vector<std::string> links_;
+  std::vector<KinematicJoint> joints_;
+  std::vector<int> jointOfChild_;  ///< joint index whose child is link i, -1 for the root
+  std::vector<CollisionBody> collision_;
+  std::vector<KinematicFrame> frames_;
+  std::vector<std::string> jointNames_;
+  Eigen::VectorXd lower_, upper_, velocity_, effort_;
+  Eigen::Isometry3d base_;
+  int dof_ = 0;
+};
+
+/// Workspace for one thread: create once with KinematicModel::createData(), reuse.
+struct KinematicData {
+  Eigen::VectorXd q;
+  std::vector<Eigen::Isometry3d> linkPose;       ///< world pose of each link
+  std::vector<Eigen::Vector3d> jointAxisWorld;   ///< per joint, world axis
+  std::vector<Eigen::Vector3d> jointOriginWorld; ///< per joint, world position of its frame
+};
+
+}  // namespace relact

@@ -1,0 +1,53 @@
+#pragma once
+// What an activity sees of the simulated world. Implemented inside the kernel (Simbody);
+// every method is safe to call from any thread and returns a consistent snapshot.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "relact/KinematicModel.h"
+#include "relact/Shapes.h"
+
+namespace relact {
+
+struct RobotState {
+  double time = 0.0;     ///< simulation seconds
+  Eigen::VectorXd q;     ///< joint positions, in KinematicModel::jointNames() order
+  Eigen::VectorXd qdot;  ///< joint velocities
+  Eigen::VectorXd tau;   ///< torques the joint driver applied in the last step
+};
+
+/// A contact between a robot link and a world object (or two objects).
+struct ContactInfo {
+  std::string bodyA;
+  std::string bodyB;
+  double depth = 0.0;
+};
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  virtual int dof() const = 0;
+  /// Kinematic model of this robot (immutable, shared; make your own KinematicData).
+  virtual const KinematicModel& model() const = 0;
+  virtual RobotState state() const = 0;
+  /// Reference for the joint driver (PD + gravity compensation, torque-limited).
+  /// qdot may be empty (zero velocity reference).
+  virtual void setReference(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) = 0;
+  /// The current reference (q, qdot) of the joint driver.
+  virtual std::pair<Eigen::VectorXd, Eigen::VectorXd> reference() const = 0;
+};
+
+class World {
+ public:
+  virtual ~World() = default;
+  /// The robot, or nullptr in a scenario without one.
+  virtual Robot* robot() = 0;
+  virtual double time() const = 0;
+  virtual std::vector<ObjectInfo> objects() const = 0;
+  virtual std::optional<ObjectInfo> object(const std::string& name) const = 0;
+  virtual std::vector<ContactInfo> contacts() const = 0;
+};
+
+}  // namespace relact
