@@ -1,0 +1,14 @@
+# The relational machine: facts, the indexed fact store, rules and forward chaining (SPEC §2, §3).
+add_library(relact_relational STATIC
+  Fact.cpp
+  FactParser.cpp
+  SymbolTable.cpp
+  RelationalState.cpp
+  Rule.cpp
+  RuleSet.cpp
+  RuleParser.cpp
+  ForwardChainer.cpp)
+add_library(relact::relational ALIAS relact_relational)
+target_include_directories(relact_relational PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+target_link_libraries(relact_relational PUBLIC relact::sdk relact_common yaml-cpp)
+target_compile_features(relact_relational PUBLIC cxx_std_17)

@@ -1,0 +1,208 @@
+#pragma once
+// The relational state (SPEC §5): the set of facts, indexed by predicate and by argument
+// position, with change events for the scheduler and a change journal for the rule engine.
+//
+// Threads: not safe for concurrent writers; the kernel serialises changes. The const methods
+// only read (there are no mutable caches), so any number of readers may call them concurrently
+// while no writer runs.
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "relational/Fact.h"
+#include "relational/SymbolTable.h"
+#include "relational/TupleTable.h"
+
+namespace relact::internal {
+
+enum class ChangeOp { Add, Remove };
+
+/// One change of the state, as the scheduler consumes them (an Add also reports a change of the
+/// parameters or the value of a fact already present).
+struct StateChange {
+  ChangeOp op;
+  Fact fact;
+};
+
+/// What the rule engine needs to know of a change: Add names the slot that holds the new fact
+/// (valid while the slot still carries `seq`); Remove keeps the removed tuple's ids.
+struct JournalEntry {
+  ChangeOp op;
+  std::uint32_t slot;    // Add: the fact's slot; Remove: offset of the ids in Journal::ids
+  std::uint32_t arity;
+  std::uint64_t seq;     // Add: the fact's sequence number
+};
+
+struct Journal {
+  std::vector<JournalEntry> entries;
+  std::vector<SymbolId> ids;
+  bool empty() const { return entries.empty(); }
+  void clear() {
+    entries.clear();
+    ids.clear();
+  }
+};
+
+class RelationalState {
+ public:
+  using SlotId = std::uint32_t;
+  using Bucket = std::vector<SlotId>;
+  static constexpr SlotId kNoSlot = 0xffffffffu;
+
+  RelationalState();
+  RelationalState(const RelationalState&) = delete;
+  RelationalState& operator=(const RelationalState&) = delete;
+
+  /// Adds a fact (its '!' is ignored). A new tuple, or a present tuple with other parameters or
+  /// another value, gives true and a change event; an identical fact gives false.
+  /// std::invalid_argument if a symbol is not a valid symbol (SPEC §2).
+  bool add(const Fact& fact);
+  /// Removes the fact with this tuple; true if it was there.
+  bool remove(const std::vector<std::string>& tuple);
+  /// add(), or remove() when the fact is negated.
+  bool apply(const Fact& fact);
+
+  /// Hash lookup, no scan.
+  bool contains(const std::vector<std::string>& tuple) const;
+  /// The fact with this tuple or nullptr. Valid until that fact is removed.
+  const Fact* find(const std::vector<std::string>& tuple) const;
+  /// Facts matching a pattern of the same length: symbols starting with '?' are variables (the
+  /// same variable matches the same symbol), "_" matches anything. Walks the smallest index
+  /// bucket of a bound position, never the whole state.
+  std::vector<const Fact*> query(const std::vector<std::string>& pattern) const;
+  /// All facts, sorted by their text (for --final-state).
+  std::vector<Fact> sortedFacts() const;
+  std::size_t size() const { return tuples_.size(); }
+
+  /// The changes since the last call, in the order they happened.
+  std::vector<StateChange> takeChanges();
+  std::size_t pendingChanges() const { return changes_.size(); }
+  /// Whether change events are recorded (on by default); a store used without a scheduler
+  /// (a benchmark, a planner's scratch copy) may switch them off.
+  void setRecordChanges(bool record) { recordChanges_ = record; }
+
+  // ---- Id-level access, for the rule engine --------------------------------------------------
+  const SymbolTable& symbols() const { return symbols_; }
+  SymbolId intern(std::string_view text) { return symbols_.intern(text); }
+  SlotId findSlot(IdSpan tuple) const { return tuples_.find(tuple); }
+  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data.get(), slots_[slot].arity}; }
+  std::uint64_t seqOf(SlotId slot) const { return slots_[slot].seq; }
+  const Fact& factOf(SlotId slot) const { return slots_[slot].fact; }
+  /// The facts of `predicate`/`arity` with `symbol` at `position` (position 0: all facts of the
+  /// predicate, pass symbol == predicate). nullptr when there are none.
+  const Bucket* bucket(SymbolId predicate, std::uint32_t arity, std::uint32_t position,
+                       SymbolId symbol) const;
+  /// Calls visit(slot) for each fact of this arity that has ids[i] at every position i where
+  /// ids[i] != kNoSymbol, walking the smallest index bucket (a hash lookup when all are bound).
+  /// Stops early when visit returns false. Other constraints are the caller's to check.
+  template <class Visit>
+  void forEachCandidate(const SymbolId* ids, std::uint32_t arity, Visit&& visit) const;
+  /// The predicates that have (or had) facts of this arity.
+  const std::vector<SymbolId>* predicatesWithArity(std::uint32_t arity) const;
+  /// add() and remove() on interned tuples.
+  bool addTuple(IdSpan tuple, relact::Params params, std::optional<double> value);
+  bool removeTuple(IdSpan tuple);
+  /// Live slots in the order their facts were added.
+  std::vector<SlotId> slotsInOrder() const;
+  /// The journal records structural changes (tuples added or removed) while enabled.
+  void setJournaling(bool enabled);
+  bool journaling() const { return journaling_; }
+  void takeJournal(Journal& into);
+  /// Distinguishes state objects, for a rule engine that remembers which state it ran on.
+  std::uint64_t identity() const { return identity_; }
+
+ private:
+  struct Slot {
+    Fact fact;
+    std::unique_ptr<SymbolId[]> data;  // arity ids, then arity positions in their buckets
+    std::uint64_t seq = 0;             // 0: a free slot
+    std::uint32_t arity = 0;
+  };
+  struct BucketKey {
+    SymbolId predicate;
+    SymbolId symbol;
+    std::uint32_t arityAndPosition;
+    bool operator==(const BucketKey& o) const {
+      return predicate == o.predicate && symbol == o.symbol &&
+             arityAndPosition == o.arityAndPosition;
+    }
+  };
+  struct BucketKeyHash {
+    std::size_t operator()(const BucketKey& k) const;
+  };
+  static BucketKey keyOf(IdSpan tuple, std::uint32_t position);
+  /// Converts a tuple of texts to ids without interning; false if a symbol is unknown.
+  bool lookupIds(const std::vector<std::string>& tuple, std::vector<SymbolId>& ids) const;
+  bool insert(IdSpan tuple, Fact&& fact);
+  void link(SlotId slot);
+  void unlink(SlotId slot);
+  void record(ChangeOp op, const Fact& fact);
+
+  struct SlotTuple {
+    const std::deque<Slot>* slots;
+    IdSpan operator()(SlotId slot) const {
+      const Slot& s = (*slots)[slot];
+      return {s.data.get(), s.arity};
+    }
+  };
+
+  SymbolTable symbols_;
+  std::deque<Slot> slots_;  // a deque: facts stay in place, so Fact pointers stay valid
+  std::vector<SlotId> freeSlots_;
+  TupleTable<SlotTuple> tuples_;
+  std::unordered_map<BucketKey, Bucket, BucketKeyHash> buckets_;
+  std::unordered_map<std::uint32_t, std::vector<SymbolId>> predicatesByArity_;
+  std::vector<StateChange> changes_;
+  bool recordChanges_ = true;
+  bool journaling_ = false;
+  Journal journal_;
+  std::uint64_t nextSeq_ = 1;
+  std::uint64_t identity_;
+};
+
+template <class Visit>
+void RelationalState::forEachCandidate(const SymbolId* ids, std::uint32_t arity,
+                                       Visit&& visit) const {
+  bool allBound = true;
+  for (std::uint32_t i = 0; i < arity; ++i) allBound = allBound && ids[i] != kNoSymbol;
+  if (allBound) {
+    if (SlotId slot = findSlot({ids, arity}); slot != kNoSlot) visit(slot);
+    return;
+  }
+  auto walkPredicate = [&](SymbolId predicate) {
+    // A bound argument's bucket is never larger than the predicate's, so that one is the
+    // fallback only.
+    const Bucket* smallest = nullptr;
+    bool anyBound = false;
+    for (std::uint32_t i = 1; i < arity; ++i) {
+      if (ids[i] == kNoSymbol) continue;
+      const Bucket* b = bucket(predicate, arity, i, ids[i]);
+      if (!b) return true;
+      if (!anyBound || b->size() < smallest->size()) smallest = b;
+      anyBound = true;
+    }
+    if (!anyBound) smallest = bucket(predicate, arity, 0, predicate);
+    if (!smallest) return true;
+    for (SlotId slot : *smallest) {
+      const SymbolId* tuple = slots_[slot].data.get();
+      bool match = true;
+      for (std::uint32_t i = 1; i < arity && match; ++i)
+        match = ids[i] == kNoSymbol || ids[i] == tuple[i];
+      if (match && !visit(slot)) return false;
+    }
+    return true;
+  };
+  if (ids[0] != kNoSymbol) {
+    walkPredicate(ids[0]);
+    return;
+  }
+  if (const auto* predicates = predicatesWithArity(arity))
+    for (SymbolId predicate : *predicates)
+      if (!walkPredicate(predicate)) return;
+}
+
+}  // namespace relact::internal

@@ -1,0 +1,29 @@
+#pragma once
+// Interned symbols: each distinct symbol text gets a dense 32-bit id, so that the fact store and
+// the rule matcher compare and hash integers instead of strings.
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+namespace relact::internal {
+
+using SymbolId = std::uint32_t;
+inline constexpr SymbolId kNoSymbol = 0xffffffffu;
+
+class SymbolTable {
+ public:
+  /// The id of `text`, adding it if new.
+  SymbolId intern(std::string_view text);
+  /// The id of `text`, or kNoSymbol if it was never interned. Safe for concurrent readers.
+  SymbolId find(std::string_view text) const;
+  const std::string& name(SymbolId id) const { return names_[id]; }
+  std::size_t size() const { return names_.size(); }
+
+ private:
+  std::deque<std::string> names_;  // a deque keeps the strings (and views into them) in place
+  std::unordered_map<std::string_view, SymbolId> ids_;
+};
+
+}  // namespace relact::internal

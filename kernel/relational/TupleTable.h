@@ -1,0 +1,104 @@
+#pragma once
+// An open-addressing hash set of fact slots keyed by their symbol-id tuple. It stores only the
+// 32-bit slot numbers; the tuples live in the store's slots, which `TupleOf` (a callable from
+// slot to IdSpan) gives. That keeps the "is this tuple present" index at a few bytes per fact.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "relational/SymbolTable.h"
+
+namespace relact::internal {
+
+/// A view of a tuple of symbol ids.
+struct IdSpan {
+  const SymbolId* data = nullptr;
+  std::uint32_t size = 0;
+  const SymbolId* begin() const { return data; }
+  const SymbolId* end() const { return data + size; }
+  bool operator==(const IdSpan& other) const {
+    if (size != other.size) return false;
+    for (std::uint32_t i = 0; i < size; ++i)
+      if (data[i] != other.data[i]) return false;
+    return true;
+  }
+};
+
+inline std::uint64_t hashTuple(IdSpan tuple) {
+  std::uint64_t hash = 0x9e3779b97f4a7c15ull ^ tuple.size;
+  for (SymbolId id : tuple) hash = (hash ^ id) * 0xff51afd7ed558ccdull + 0x9e3779b97f4a7c15ull;
+  hash ^= hash >> 33;  // murmur3's finaliser: the low bits (the table index) see all input bits
+  hash *= 0xc4ceb9fe1a85ec53ull;
+  return hash ^ (hash >> 33);
+}
+
+template <class TupleOf>
+class TupleTable {
+ public:
+  static constexpr std::uint32_t kMissing = 0xffffffffu;
+
+  explicit TupleTable(TupleOf tupleOf) : tupleOf_(std::move(tupleOf)) {}
+
+  /// The slot holding `tuple`, or kMissing.
+  std::uint32_t find(IdSpan tuple) const {
+    if (cells_.empty()) return kMissing;
+    std::size_t mask = cells_.size() - 1;
+    for (std::size_t i = hashTuple(tuple) & mask;; i = (i + 1) & mask) {
+      std::uint32_t cell = cells_[i];
+      if (cell == kEmpty) return kMissing;
+      if (cell != kErased && tupleOf_(cell) == tuple) return cell;
+    }
+  }
+  /// Adds `slot`, whose tuple must not be present yet.
+  void insert(std::uint32_t slot) {
+    if ((used_ + 1) * 2 > cells_.size()) grow();
+    place(slot, hashTuple(tupleOf_(slot)));
+    ++size_;
+  }
+  /// Removes the entry of `tuple`, if present.
+  void erase(IdSpan tuple) {
+    if (cells_.empty()) return;
+    std::size_t mask = cells_.size() - 1;
+    for (std::size_t i = hashTuple(tuple) & mask;; i = (i + 1) & mask) {
+      std::uint32_t cell = cells_[i];
+      if (cell == kEmpty) return;
+      if (cell != kErased && tupleOf_(cell) == tuple) {
+        // An erased cell followed by an empty one ends no probe sequence: make it empty.
+        cells_[i] = cells_[(i + 1) & mask] == kEmpty ? kEmpty : kErased;
+        if (cells_[i] == kEmpty) --used_;
+        --size_;
+        return;
+      }
+    }
+  }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;
+  static constexpr std::uint32_t kErased = 0xfffffffeu;
+
+  void place(std::uint32_t slot, std::uint64_t hash) {
+    std::size_t mask = cells_.size() - 1;
+    std::size_t i = hash & mask;
+    while (cells_[i] != kEmpty && cells_[i] != kErased) i = (i + 1) & mask;
+    if (cells_[i] == kEmpty) ++used_;
+    cells_[i] = slot;
+  }
+  void grow() {
+    // Rehash into a table at least four times the live size; erased cells are dropped.
+    std::size_t capacity = 16;
+    while (capacity < (size_ + 1) * 4) capacity *= 2;
+    std::vector<std::uint32_t> old = std::move(cells_);
+    cells_.assign(capacity, kEmpty);
+    used_ = 0;
+    for (std::uint32_t cell : old)
+      if (cell != kEmpty && cell != kErased) place(cell, hashTuple(tupleOf_(cell)));
+  }
+
+  TupleOf tupleOf_;
+  std::vector<std::uint32_t> cells_;
+  std::size_t size_ = 0;
+  std::size_t used_ = 0;  // live plus erased cells
+};
+
+}  // namespace relact::internal
