@@ -1,0 +1,107 @@
+#pragma once
+// A KOMO problem bound to a robot, its current configuration and the world's objects, and the
+// evaluation of its Gauss-Newton model.
+//
+// Variables x = (q_1, ..., q_T), each of size n; q_0 (and q_{-1} = q_0 for k = 2) are the fixed
+// start. Objective f(x) = sum of squared features:
+//   smoothness  w * (Delta^k q_t) / tau^k * sqrt(tau)   (so f approximates w^2 * int |q^(k)|^2 dt)
+//   velocity    w * (Delta q_t) / tau * sqrt(tau)        (optional, k = 2)
+//   rest        w * (Delta q_t) / tau                     over its window
+//   reach       w * (p_frame(q_t) - target)               over its window
+// Inequalities g(x) <= 0 per step: joint limits, margin - distance(body, object).
+#include <relact/KinematicModel.h>
+#include <relact/Shapes.h>
+
+#include <string>
+#include <vector>
+
+#include "komo/BandedCholesky.h"
+#include "komo/Specs.h"
+
+namespace relact::komo {
+
+struct ReachTask {
+  int frame = -1;
+  Eigen::Vector3d target;
+  int tBegin = 1, tEnd = 1;  ///< steps, inclusive, 1..T
+  double weight = 1.0;
+  double tolerance = 0.01;
+  std::string description;  ///< "endeff -> objA", for messages
+};
+
+/// A linear feature scale * sum_s coefficient(order, s) * q_{t-s}: a finite difference.
+struct DifferenceTerm {
+  int t = 1;
+  int order = 2;
+  double scale = 1.0;
+};
+
+class Problem {
+ public:
+  /// Throws SpecsError when the specs name an unknown frame or object.
+  Problem(const Specs& specs, const KinematicModel& model, const Eigen::VectorXd& q0,
+          const std::vector<ObjectInfo>& objects);
+
+  const KinematicModel& model;
+  int T, n, k;
+  double tau;  ///< seconds per step
+  Eigen::VectorXd q0;
+  std::vector<ReachTask> reach;
+  std::vector<DifferenceTerm> differences;
+  std::vector<int> limitedJoints;  ///< joints with finite limits, when joint limits are on
+  Eigen::VectorXd lower, upper;    ///< limits shrunk by the margin
+  double margin = 0.0;
+  std::vector<ObjectInfo> obstacles;  ///< objects of the collision constraint
+
+  int variables() const { return T * n; }
+  int constraintsPerStep() const {
+    return 2 * static_cast<int>(limitedJoints.size()) +
+           static_cast<int>(model.collisionBodies().size() * obstacles.size());
+  }
+  /// Configuration at step t (0..T) of a variable vector.
+  Eigen::VectorXd configuration(const Eigen::VectorXd& x, int t) const {
+    return t <= 0 ? q0 : Eigen::VectorXd(x.segment((t - 1) * n, n));
+  }
+  /// x with every step at q0: KOMO's usual initialisation.
+  Eigen::VectorXd stationary() const { return q0.replicate(T, 1); }
+};
+
+/// Augmented Lagrangian multipliers and penalty of the inequalities.
+struct Multipliers {
+  Eigen::VectorXd lambda;  ///< one per constraint, >= 0
+  double mu = 1.0;
+};
+
+/// The result of one evaluation, with preallocated storage for the Gauss-Newton model.
+struct Evaluation {
+  double cost = 0;          ///< f(x)
+  double merit = 0;         ///< f(x) + (mu/2) sum max(0, g + lambda/mu)^2
+  double maxViolation = 0;  ///< max(0, max g)
+  Eigen::VectorXd g;        ///< constraint values, T x constraintsPerStep
+  BandedMatrix hessian;     ///< J^T J of the merit's squared features (half the GN Hessian)
+  Eigen::VectorXd gradient; ///< J^T phi (half the gradient)
+};
+
+/// Evaluates features and their Jacobians; allocation-free after construction.
+class Evaluator {
+ public:
+  explicit Evaluator(const Problem& problem);
+  Evaluation makeEvaluation() const;
+  void evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
+                Evaluation& out);
+
+ private:
+  void addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out);
+  void addStep(int t, const Multipliers& m, bool derivatives, Evaluation& out);
+  void addInequality(double g, double lambda, double mu, bool derivatives, Evaluation& out);
+
+  const Problem& p_;
+  BandedMatrix constantHessian_;  ///< the difference terms are linear: their J^T J is fixed
+  KinematicData data_;
+  Eigen::VectorXd q_, distanceGradient_, inequalityGradient_;
+  Eigen::MatrixXd jacobian_, blockHessian_;
+  Eigen::VectorXd blockGradient_;
+  int constraintIndex_ = 0;
+};
+
+}  // namespace relact::komo

@@ -1,0 +1,215 @@
+#include "komo/Problem.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace relact::komo {
+
+namespace {
+
+/// Coefficients of the backward difference of `order`: q_t, q_{t-1}, q_{t-2}.
+constexpr double kDifference[3][3] = {{1, 0, 0}, {1, -1, 0}, {1, -2, 1}};
+
+std::pair<int, int> steps(const TimeWindow& w, int T) {
+  const int begin = std::max(1, static_cast<int>(std::ceil(w.begin * T - 1e-9)));
+  const int end = std::max(begin, std::min(T, static_cast<int>(std::floor(w.end * T + 1e-9))));
+  return {begin, end};
+}
+
+const ObjectInfo* findObject(const std::vector<ObjectInfo>& objects, const std::string& name) {
+  for (const ObjectInfo& o : objects)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+std::string objectNames(const std::vector<ObjectInfo>& objects) {
+  std::string out;
+  for (const ObjectInfo& o : objects) out += (out.empty() ? "" : ", ") + o.name;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::VectorXd& start,
+                 const std::vector<ObjectInfo>& objects)
+    : model(m), T(specs.T), n(m.dof()), k(specs.k), tau(specs.duration / specs.T), q0(start) {
+  if (q0.size() != n)
+    throw SpecsError(specs.file, 0, "", "the robot's configuration has size " +
+                                            std::to_string(q0.size()) + ", the model " +
+                                            std::to_string(n) + " joints");
+  for (int t = 1; t <= T; ++t) {
+    differences.push_back({t, k, specs.smoothnessWeight * std::pow(tau, 0.5 - k)});
+    if (specs.velocityWeight > 0 && k > 1)
+      differences.push_back({t, 1, specs.velocityWeight * std::pow(tau, -0.5)});
+  }
+  for (const RestObjective& r : specs.rest) {
+    auto [b, e] = steps(r.time, T);
+    for (int t = b; t <= e; ++t) differences.push_back({t, 1, r.weight / tau});
+  }
+  for (std::size_t i = 0; i < specs.reach.size(); ++i) {
+    const ReachObjective& r = specs.reach[i];
+    const std::string key = "objectives[" + std::to_string(i) + "]";
+    ReachTask task;
+    task.frame = model.frameId(r.frame);
+    if (task.frame < 0)
+      throw SpecsError(specs.file, r.line, key + ".frame",
+                       "unknown frame '" + r.frame + "' (not a link or frame of the robot)");
+    if (r.targetObject.empty()) {
+      task.target = r.targetPoint + r.offset;
+      task.description = r.frame + " -> point";
+    } else {
+      const ObjectInfo* o = findObject(objects, r.targetObject);
+      if (!o)
+        throw SpecsError(specs.file, r.line, key + ".target",
+                         "no world object '" + r.targetObject + "' (objects: " +
+                             objectNames(objects) + ")");
+      task.target = o->pose.translation() + r.offset;
+      task.description = r.frame + " -> " + r.targetObject;
+    }
+    std::tie(task.tBegin, task.tEnd) = steps(r.time, T);
+    task.weight = r.weight;
+    task.tolerance = r.tolerance;
+    reach.push_back(task);
+  }
+  if (specs.jointLimits) {
+    lower = m.lowerLimits().array() + specs.jointLimitMargin;
+    upper = m.upperLimits().array() - specs.jointLimitMargin;
+    for (int j = 0; j < n; ++j)
+      if (std::isfinite(lower[j]) && std::isfinite(upper[j])) limitedJoints.push_back(j);
+  }
+  if (specs.collision) {
+    margin = specs.collision->margin;
+    if (specs.collision->objects.empty()) obstacles = objects;
+    for (std::size_t i = 0; i < specs.collision->objects.size(); ++i) {
+      const std::string& name = specs.collision->objects[i];
+      const ObjectInfo* o = findObject(objects, name);
+      if (!o)
+        throw SpecsError(specs.file, specs.collision->line,
+                         "constraints.objects[" + std::to_string(i) + "]",
+                         "no world object '" + name + "' (objects: " + objectNames(objects) + ")");
+      obstacles.push_back(*o);
+    }
+  }
+}
+
+Evaluator::Evaluator(const Problem& problem)
+    : p_(problem),
+      data_(problem.model.createData()),
+      q_(problem.n),
+      distanceGradient_(problem.n),
+      inequalityGradient_(problem.n),
+      jacobian_(3, problem.n),
+      blockHessian_(problem.n, problem.n),
+      blockGradient_(problem.n) {
+  const int n = p_.n;
+  constantHessian_.resize(p_.variables(), (p_.k + 1) * n - 1);
+  for (const DifferenceTerm& d : p_.differences) {
+    for (int s = 0; s <= d.order; ++s) {
+      for (int r = s; r <= d.order; ++r) {  // step t-s is the later one: its row is the larger
+        const int ts = d.t - s, tr = d.t - r;
+        if (tr < 1) continue;
+        const double v = d.scale * d.scale * kDifference[d.order][s] * kDifference[d.order][r];
+        for (int a = 0; a < n; ++a) constantHessian_.at((ts - 1) * n + a, (tr - 1) * n + a) += v;
+      }
+    }
+  }
+}
+
+Evaluation Evaluator::makeEvaluation() const {
+  Evaluation e;
+  e.g.setZero(p_.T * p_.constraintsPerStep());
+  e.hessian.resize(p_.variables(), (p_.k + 1) * p_.n - 1);
+  e.gradient.setZero(p_.variables());
+  return e;
+}
+
+void Evaluator::evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
+                         Evaluation& out) {
+  out.cost = 0;
+  out.merit = 0;
+  out.maxViolation = 0;
+  if (derivatives) {
+    out.hessian.assign(constantHessian_);
+    out.gradient.setZero();
+  }
+  addDifferences(x, derivatives, out);
+  constraintIndex_ = 0;
+  for (int t = 1; t <= p_.T; ++t) {
+    q_ = x.segment((t - 1) * p_.n, p_.n);
+    p_.model.forwardKinematics(q_, data_);
+    addStep(t, m, derivatives, out);
+  }
+  out.merit += out.cost;
+}
+
+void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out) {
+  const int n = p_.n;
+  for (const DifferenceTerm& d : p_.differences) {
+    blockGradient_.setZero();  // the feature phi
+    for (int s = 0; s <= d.order; ++s) {
+      const int ts = d.t - s;
+      const double c = d.scale * kDifference[d.order][s];
+      blockGradient_ += c * (ts >= 1 ? x.segment((ts - 1) * n, n) : p_.q0);
+    }
+    out.cost += blockGradient_.squaredNorm();
+    if (!derivatives) continue;
+    for (int s = 0; s <= d.order; ++s) {
+      const int ts = d.t - s;
+      if (ts >= 1)
+        out.gradient.segment((ts - 1) * n, n) +=
+            d.scale * kDifference[d.order][s] * blockGradient_;
+    }
+  }
+}
+
+void Evaluator::addStep(int t, const Multipliers& m, bool derivatives, Evaluation& out) {
+  const KinematicModel& model = p_.model;
+  if (derivatives) {
+    blockHessian_.setZero();
+    blockGradient_.setZero();
+  }
+  for (const ReachTask& r : p_.reach) {
+    if (t < r.tBegin || t > r.tEnd) continue;
+    const Eigen::Vector3d e = r.weight * (model.framePose(data_, r.frame).translation() - r.target);
+    out.cost += e.squaredNorm();
+    if (!derivatives) continue;
+    model.framePositionJacobian(data_, r.frame, jacobian_);
+    jacobian_ *= r.weight;
+    blockHessian_.noalias() += jacobian_.transpose() * jacobian_;
+    blockGradient_.noalias() += jacobian_.transpose() * e;
+  }
+  for (int j : p_.limitedJoints) {
+    inequalityGradient_.setZero();
+    inequalityGradient_[j] = 1.0;
+    addInequality(q_[j] - p_.upper[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
+    inequalityGradient_[j] = -1.0;
+    addInequality(p_.lower[j] - q_[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
+  }
+  const int bodies = static_cast<int>(model.collisionBodies().size());
+  for (int b = 0; b < bodies; ++b) {
+    for (const ObjectInfo& o : p_.obstacles) {
+      const double d = model.distance(data_, b, o, distanceGradient_);
+      inequalityGradient_ = -distanceGradient_;
+      addInequality(p_.margin - d, m.lambda[constraintIndex_], m.mu, derivatives, out);
+    }
+  }
+  if (derivatives) {
+    out.hessian.addDiagonalBlock((t - 1) * p_.n, blockHessian_);
+    out.gradient.segment((t - 1) * p_.n, p_.n) += blockGradient_;
+  }
+}
+
+void Evaluator::addInequality(double g, double lambda, double mu, bool derivatives,
+                              Evaluation& out) {
+  out.g[constraintIndex_++] = g;
+  out.maxViolation = std::max(out.maxViolation, g);
+  // Powell-Hestenes-Rockafellar: (mu/2) max(0, g + lambda/mu)^2 as one squared feature.
+  const double a = g + lambda / mu;
+  if (a <= 0) return;
+  out.merit += 0.5 * mu * a * a;
+  if (!derivatives) return;
+  blockHessian_.noalias() += 0.5 * mu * inequalityGradient_ * inequalityGradient_.transpose();
+  blockGradient_ += 0.5 * mu * a * inequalityGradient_;
+}
+
+}  // namespace relact::komo
