@@ -1,0 +1,9 @@
+#!/bin/sh
+# Usage: bench/komo/run.sh BUILD_DIR [runs]
+# Builds bench_komo in BUILD_DIR and runs it pinned to CPU 0 (medians over the runs).
+set -e
+BUILD=${1:?usage: run.sh BUILD_DIR [runs]}
+cmake --build "$BUILD" --target bench_komo -j2 >/dev/null
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
+echo "command: taskset -c 0 $BUILD/bin/bench_komo ${2:-7}"
+taskset -c 0 "$BUILD/bin/bench_komo" "${2:-7}"
