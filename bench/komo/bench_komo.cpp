@@ -72,7 +72,7 @@ Quality assess(const Problem& p, const Eigen::VectorXd& x) {
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
-  const KinematicModel model = testarms::iiwa7();
+  const KinematicModel model = testarms::arm7();
   Eigen::VectorXd q0(7);
   q0 << 0, -0.4, 0, -2.0, 0, 1.6, 0.8;
   const std::vector<ObjectInfo> scene = referenceScene();

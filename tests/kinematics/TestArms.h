@@ -70,6 +70,33 @@ inline KinematicModel iiwa7() {
   return m;
 }
 
+/// The kinematics of configs/robots/arm7.urdf (iiwa 14 lengths, every link straight up at
+/// q = 0, axes z y z -y z y z); collision cylinders approximated by capsules on their axes.
+inline KinematicModel arm7() {
+  const double deg = M_PI / 180;
+  const double z[7] = {0.1575, 0.2025, 0.2045, 0.2155, 0.1845, 0.2155, 0.081};
+  const Eigen::Vector3d axes[7] = {{0, 0, 1}, {0, 1, 0}, {0, 0, 1}, {0, -1, 0},
+                                   {0, 0, 1}, {0, 1, 0}, {0, 0, 1}};
+  const double limits[7] = {170 * deg, 120 * deg, 170 * deg, 120 * deg,
+                            170 * deg, 120 * deg, 175 * deg};
+  const double length[7] = {0.2025, 0.2045, 0.2155, 0.1845, 0.2155, 0.081, 0.045};
+  const double radius[7] = {0.07, 0.07, 0.07, 0.065, 0.06, 0.06, 0.05};
+  std::vector<KinematicJoint> joints;
+  std::vector<CollisionBody> bodies;
+  std::vector<std::string> links = {"link0"};
+  for (int i = 0; i < 7; ++i) {
+    KinematicJoint j = revolute("joint" + std::to_string(i + 1), i, i + 1,
+                                transform(0, 0, z[i]), limits[i]);
+    j.axis = axes[i];
+    joints.push_back(j);
+    links.push_back("link" + std::to_string(i + 1));
+    bodies.push_back({i + 1, {0, 0, 0}, {0, 0, length[i]}, radius[i]});
+  }
+  KinematicModel m(links, joints, bodies, Eigen::Isometry3d::Identity());
+  m.addFrame("endeff", 7, transform(0, 0, 0.1));
+  return m;
+}
+
 /// A uniformly random configuration inside the joint limits.
 inline Eigen::VectorXd randomConfiguration(const KinematicModel& m, std::mt19937& rng) {
   Eigen::VectorXd q(m.dof());

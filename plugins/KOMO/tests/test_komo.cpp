@@ -1,4 +1,4 @@
-// KOMO through komo_core, on a hand-built iiwa-like 7-DOF arm in the reference scene
+// KOMO through komo_core, on a hand-built copy of configs/robots/arm7.urdf (iiwa-like 7-DOF) in the reference scene
 // (SPEC §8: table, objA, obstacle). Results are checked independently with the kinematics.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
@@ -85,7 +85,7 @@ double referenceCost(const KinematicModel& m, const Eigen::MatrixXd& traj, doubl
 }
 
 struct Solved {
-  KinematicModel model = testarms::iiwa7();
+  KinematicModel model = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");
   std::vector<ObjectInfo> scene = referenceScene();
   Problem problem{specs, model, startConfiguration(), scene};
@@ -169,7 +169,7 @@ TEST_CASE("straight joint-space interpolation hits the obstacle; KOMO avoids it,
 }
 
 TEST_CASE("an unreachable target is rejected") {
-  KinematicModel m = testarms::iiwa7();
+  KinematicModel m = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/unreachable.yaml");
   Problem p(specs, m, startConfiguration(), referenceScene());
   Result r = solve(p, specs.solver);
@@ -195,7 +195,7 @@ TEST_CASE("every iteration is logged with its cost and violation") {
 }
 
 TEST_CASE("k = 1 (velocities) plans too") {
-  KinematicModel m = testarms::iiwa7();
+  KinematicModel m = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");
   specs.k = 1;
   specs.T = 40;
@@ -238,7 +238,7 @@ TEST_CASE("broken specs name the file, the key and the line") {
 }
 
 TEST_CASE("specs naming an unknown frame or object are rejected with the key") {
-  KinematicModel m = testarms::iiwa7();
+  KinematicModel m = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");
   specs.reach[0].frame = "gripper";
   try {
