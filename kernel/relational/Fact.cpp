@@ -1,8 +1,8 @@
 #include "relational/Fact.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cctype>
 
 namespace relact::internal {
 
@@ -14,12 +14,23 @@ std::string quote(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default: out += c;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        out += c;
     }
   }
   return out + "\"";
@@ -52,9 +63,9 @@ std::string Fact::tupleString() const {
 
 bool operator==(const Fact& a, const Fact& b) {
   // A NaN value compares by its bits being NaN, so that a fact equals its own round trip.
-  bool sameValue = a.value.has_value() == b.value.has_value() &&
-                   (!a.value || *a.value == *b.value ||
-                    (std::isnan(*a.value) && std::isnan(*b.value)));
+  bool sameValue =
+      a.value.has_value() == b.value.has_value() &&
+      (!a.value || *a.value == *b.value || (std::isnan(*a.value) && std::isnan(*b.value)));
   return a.negated == b.negated && sameValue && a.symbols == b.symbols && a.params == b.params;
 }
 
@@ -66,7 +77,9 @@ std::string formatNumber(double number) {
   return std::string(buffer, result.ptr);
 }
 
-std::string toString(const relact::ParamValue& value) { return std::visit(ValuePrinter{}, value); }
+std::string toString(const relact::ParamValue& value) {
+  return std::visit(ValuePrinter{}, value);
+}
 
 std::string toString(const Fact& fact) {
   std::string out = fact.tupleString();
@@ -88,7 +101,8 @@ std::string toString(const Fact& fact) {
 bool isSymbol(std::string_view text) {
   if (text.empty()) return false;
   for (char c : text) {
-    if (std::isspace(static_cast<unsigned char>(c)) || kNonSymbolChars.find(c) != std::string_view::npos)
+    if (std::isspace(static_cast<unsigned char>(c)) ||
+        kNonSymbolChars.find(c) != std::string_view::npos)
       return false;
   }
   return true;

@@ -1,12 +1,12 @@
 #pragma once
 // A fact of the relational state (SPEC §2): a tuple of symbols, an optional parameter block,
 // an optional number, and a removal mark.
+#include <relact/Params.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <relact/Params.h>
 
 namespace relact::internal {
 
@@ -25,7 +25,9 @@ struct Fact {
 };
 
 bool operator==(const Fact& a, const Fact& b);
-inline bool operator!=(const Fact& a, const Fact& b) { return !(a == b); }
+inline bool operator!=(const Fact& a, const Fact& b) {
+  return !(a == b);
+}
 
 /// The full text of a fact, deterministic (parameters sorted by key) and exact: parseFact of it
 /// gives back an equal fact (numbers print as the shortest text that reads back identically).

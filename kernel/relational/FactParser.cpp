@@ -13,7 +13,9 @@ namespace relact::internal {
 
 namespace {
 
-bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+bool isSpace(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) != 0;
+}
 
 bool isSymbolChar(char c) {
   static constexpr std::string_view kNonSymbolChars = "(){}[]=,!\"'";
@@ -72,20 +74,20 @@ std::string_view FactParser::readSymbol() {
 }
 
 void FactParser::failAt(std::size_t at, const std::string& what) const {
-  // A text that ends too early is reported at its last character: `(conv KOMO` column 10.
-  if (at >= text_.size() && !text_.empty()) at = text_.size() - 1;
+  // A fact cut short by the end of its line or text is reported at its last character:
+  // `(conv KOMO` column 10.
+  if (at > 0 && (at >= text_.size() || text_[at] == '\n') && text_[at - 1] != '\n') --at;
   // Name the fact (from its start to the end of its line) when inside one, else the line.
   std::size_t lineBegin = text_.rfind('\n', at == 0 ? 0 : at - 1);
   lineBegin = (lineBegin == std::string_view::npos || at == 0) ? 0 : lineBegin + 1;
   if (at < lineBegin) lineBegin = 0;
-  std::size_t from = factStart_ != std::string_view::npos && factStart_ >= lineBegin &&
-                             factStart_ <= at
-                         ? factStart_
-                         : lineBegin;
+  std::size_t from =
+      factStart_ != std::string_view::npos && factStart_ >= lineBegin && factStart_ <= at
+          ? factStart_
+          : lineBegin;
   std::size_t lineEnd = text_.find('\n', from);
-  std::string_view shown = text_.substr(from, lineEnd == std::string_view::npos
-                                                  ? std::string_view::npos
-                                                  : lineEnd - from);
+  std::string_view shown = text_.substr(
+      from, lineEnd == std::string_view::npos ? std::string_view::npos : lineEnd - from);
   while (!shown.empty() && isSpace(shown.back())) shown.remove_suffix(1);
   if (shown.size() > 80) shown = shown.substr(0, 80);
   int column = static_cast<int>(at - lineBegin) + 1;
@@ -106,12 +108,14 @@ Fact FactParser::readFact() {
   skipSpace();
   factStart_ = pos_;
   Fact fact;
-  if (!accept('(')) fail(atEnd() ? "expected a fact '(...)', found the end of the text"
-                                 : std::string("expected '(' to start a fact, found '") +
-                                       peek() + "'");
+  if (!accept('('))
+    fail(atEnd() ? "expected a fact '(...)', found the end of the text"
+                 : std::string("expected '(' to start a fact, found '") + peek() + "'");
   for (;;) {
-    while (!atEnd() && isSpace(peek())) advance();
+    // The tuple stays on one line, so that a missing ')' is reported where it is missing.
+    while (!atEnd() && isSpace(peek()) && peek() != '\n') advance();
     if (accept(')')) break;
+    if (peek() == '\n') fail("expected ')'");
     std::string_view symbol = readSymbol();
     if (symbol.empty()) {
       if (atEnd()) fail("expected ')'");
@@ -230,11 +234,22 @@ std::string FactParser::readQuoted() {
     if (atEnd()) failAt(start, "unterminated string");
     char escaped = peek();
     switch (escaped) {
-      case 'n': out += '\n'; break;
-      case 't': out += '\t'; break;
-      case 'r': out += '\r'; break;
-      case '\\': case '"': case '\'': out += escaped; break;
-      default: fail(std::string("unknown escape '\\") + escaped + "' in a string");
+      case 'n':
+        out += '\n';
+        break;
+      case 't':
+        out += '\t';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case '\\':
+      case '"':
+      case '\'':
+        out += escaped;
+        break;
+      default:
+        fail(std::string("unknown escape '\\") + escaped + "' in a string");
     }
     advance();
   }

@@ -55,8 +55,9 @@ std::vector<std::uint32_t> ForwardChainer::joinOrder(const CompiledRule& rule,
       for (const Term& t : rule.positive[c].terms) s += !t.isVariable || bound[t.value];
       return s == static_cast<int>(rule.positive[c].terms.size()) ? 1000 : s;
     };
-    auto best = std::max_element(remaining.begin(), remaining.end(),
-                                 [&](std::uint32_t a, std::uint32_t b) { return score(a) < score(b); });
+    auto best =
+        std::max_element(remaining.begin(), remaining.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return score(a) < score(b); });
     order.push_back(*best);
     for (const Term& t : rule.positive[*best].terms)
       if (t.isVariable) bound[t.value] = true;
@@ -72,7 +73,8 @@ void ForwardChainer::indexCondition(
   if (head.isVariable)
     anyPredicate.push_back(ref);
   else
-    index[predicateKey(head.value, static_cast<std::uint32_t>(pattern.terms.size()))].push_back(ref);
+    index[predicateKey(head.value, static_cast<std::uint32_t>(pattern.terms.size()))].push_back(
+        ref);
 }
 
 void ForwardChainer::compile(RelationalState& state) {
@@ -86,10 +88,11 @@ void ForwardChainer::compile(RelationalState& state) {
     CompiledRule c;
     c.variableCount = static_cast<std::uint32_t>(rule.vars.size());
     for (const Fact& condition : rule.conditions)
-      (condition.negated ? c.negative : c.positive).push_back(compilePattern(condition, rule, state));
+      (condition.negated ? c.negative : c.positive)
+          .push_back(compilePattern(condition, rule, state));
     for (const Fact& effect : rule.effects)
-      c.effects.push_back({compilePattern(effect, rule, state), effect.negated, effect.params,
-                           effect.value});
+      c.effects.push_back(
+          {compilePattern(effect, rule, state), effect.negated, effect.params, effect.value});
     c.rangeRestricted.assign(c.variableCount, false);
     for (const Pattern& p : c.positive)
       for (const Term& t : p.terms)
@@ -143,7 +146,8 @@ bool ForwardChainer::anyMatch(const RelationalState& state, const Pattern& patte
   for (const Term& t : pattern.terms) {
     SymbolId id = t.isVariable ? binding[t.value] : t.value;
     if (t.isVariable && id == kNoSymbol)
-      for (const Term& u : pattern.terms) repeatedFree |= &u != &t && u.isVariable && u.value == t.value;
+      for (const Term& u : pattern.terms)
+        repeatedFree |= &u != &t && u.isVariable && u.value == t.value;
     ids.push_back(id);
   }
   bool found = false;
@@ -183,8 +187,8 @@ void ForwardChainer::emit(std::uint32_t rule, const Binding& binding, bool dedup
     auto& sameHash = dedup_[hash];
     for (std::uint32_t a : sameHash) {
       const auto& [otherRule, offset] = activations_[a];
-      if (otherRule == rule && std::equal(binding.begin(), binding.end(),
-                                          activationBindings_.begin() + offset))
+      if (otherRule == rule &&
+          std::equal(binding.begin(), binding.end(), activationBindings_.begin() + offset))
         return;
     }
     if (dedup) sameHash.push_back(static_cast<std::uint32_t>(activations_.size()));
@@ -298,7 +302,8 @@ int ForwardChainer::fire(RelationalState& state, std::vector<std::string>& fired
     if (!holds(state, rule, binding, removed, added)) continue;  // an earlier firing undid it
     for (const Effect& effect : rule.effects) {
       ids.clear();
-      for (const Term& t : effect.pattern.terms) ids.push_back(t.isVariable ? binding[t.value] : t.value);
+      for (const Term& t : effect.pattern.terms)
+        ids.push_back(t.isVariable ? binding[t.value] : t.value);
       IdSpan tuple{ids.data(), static_cast<std::uint32_t>(ids.size())};
       if (effect.remove)
         removed |= state.removeTuple(tuple);
@@ -318,7 +323,7 @@ void ForwardChainer::reportBound(RelationalState& state, const std::vector<std::
                                  ChainResult& result) {
   result.fixpoint = false;
   result.error = "ForwardChainer::run: no fixpoint after " + std::to_string(maxIterations_) +
-                 " iterations; rules still firing:";
+                 " iterations; rules that fired:";
   for (const std::string& name : firedRules) result.error += " " + name;
   // Drop the pending changes so that the oscillation stops until the state changes again.
   journal_.clear();
@@ -339,7 +344,8 @@ ChainResult ForwardChainer::run(RelationalState& state) {
     state.setJournaling(true);
     journal_.clear();
     for (RelationalState::SlotId slot : state.slotsInOrder())
-      journal_.entries.push_back({ChangeOp::Add, slot, state.tupleOf(slot).size, state.seqOf(slot)});
+      journal_.entries.push_back(
+          {ChangeOp::Add, slot, state.tupleOf(slot).size, state.seqOf(slot)});
   } else {
     state.takeJournal(journal_);
   }
@@ -353,7 +359,6 @@ ChainResult ForwardChainer::run(RelationalState& state) {
     collect(state, journal_);
     if (fresh) seedUnconditioned(state);
     fresh = false;
-    firedRules.clear();
     result.firings += fire(state, firedRules);
     state.takeJournal(journal_);
   }

@@ -62,7 +62,7 @@ class ForwardChainer {
     std::vector<Pattern> negative;
     std::vector<Effect> effects;
     std::uint32_t variableCount = 0;
-    std::vector<bool> rangeRestricted;                // variable bound by a positive condition
+    std::vector<bool> rangeRestricted;  // variable bound by a positive condition
     std::vector<std::vector<std::uint32_t>> orderAfterPositive;  // join order per seed
     std::vector<std::vector<std::uint32_t>> orderAfterNegative;
   };
@@ -116,8 +116,8 @@ class ForwardChainer {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> activations_;
   std::vector<SymbolId> activationBindings_;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> dedup_;  // hash -> activations
-  std::vector<std::vector<SymbolId>> scratch_;  // per join depth
-  std::vector<Binding> bindingStack_;           // per join depth
+  std::vector<std::vector<SymbolId>> scratch_;                           // per join depth
+  std::vector<Binding> bindingStack_;                                    // per join depth
   std::vector<SymbolId> effectIds_;
   Journal journal_;
 };

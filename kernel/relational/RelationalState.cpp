@@ -10,7 +10,9 @@ namespace {
 
 std::atomic<std::uint64_t> nextIdentity{1};
 
-bool isVariable(const std::string& symbol) { return symbol.size() > 1 && symbol[0] == '?'; }
+bool isVariable(const std::string& symbol) {
+  return symbol.size() > 1 && symbol[0] == '?';
+}
 
 constexpr std::uint32_t kMaxArity = 0xffff;
 
@@ -22,9 +24,7 @@ std::size_t RelationalState::BucketKeyHash::operator()(const BucketKey& k) const
   return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
-RelationalState::RelationalState()
-    : tuples_(SlotTuple{&slots_}),
-      identity_(nextIdentity++) {}
+RelationalState::RelationalState() : tuples_(SlotTuple{&slots_}), identity_(nextIdentity++) {}
 
 RelationalState::BucketKey RelationalState::keyOf(IdSpan tuple, std::uint32_t position) {
   return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
@@ -54,7 +54,8 @@ bool RelationalState::lookupIds(const std::vector<std::string>& tuple,
 }
 
 bool RelationalState::add(const Fact& fact) {
-  if (fact.symbols.empty()) throw std::invalid_argument("RelationalState::add: a fact needs a symbol");
+  if (fact.symbols.empty())
+    throw std::invalid_argument("RelationalState::add: a fact needs a symbol");
   if (fact.symbols.size() > kMaxArity)
     throw std::invalid_argument("RelationalState::add: fact has too many symbols");
   for (const std::string& symbol : fact.symbols)
@@ -145,8 +146,8 @@ bool RelationalState::removeTuple(IdSpan tuple) {
   if (slot == kNoSlot) return false;
   Slot& s = slots_[slot];
   if (journaling_) {
-    journal_.entries.push_back({ChangeOp::Remove, static_cast<std::uint32_t>(journal_.ids.size()),
-                                s.arity, s.seq});
+    journal_.entries.push_back(
+        {ChangeOp::Remove, static_cast<std::uint32_t>(journal_.ids.size()), s.arity, s.seq});
     journal_.ids.insert(journal_.ids.end(), tuple.begin(), tuple.end());
   }
   tuples_.erase(tupleOf(slot));

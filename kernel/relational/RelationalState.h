@@ -32,9 +32,9 @@ struct StateChange {
 /// (valid while the slot still carries `seq`); Remove keeps the removed tuple's ids.
 struct JournalEntry {
   ChangeOp op;
-  std::uint32_t slot;    // Add: the fact's slot; Remove: offset of the ids in Journal::ids
+  std::uint32_t slot;  // Add: the fact's slot; Remove: offset of the ids in Journal::ids
   std::uint32_t arity;
-  std::uint64_t seq;     // Add: the fact's sequence number
+  std::uint64_t seq;  // Add: the fact's sequence number
 };
 
 struct Journal {

@@ -11,16 +11,18 @@ bool Rule::isVariable(const std::string& symbol) const {
 std::string checkRule(const Rule& rule) {
   std::string what = "rule '" + rule.name + "': ";
   for (std::size_t i = 0; i < rule.vars.size(); ++i) {
-    if (!isSymbol(rule.vars[i])) return what + "'" + rule.vars[i] + "' is not a valid variable name";
-    if (std::find(rule.vars.begin(), rule.vars.begin() + i, rule.vars[i]) !=
-        rule.vars.begin() + i)
+    if (!isSymbol(rule.vars[i]))
+      return what + "'" + rule.vars[i] + "' is not a valid variable name";
+    if (std::find(rule.vars.begin(), rule.vars.begin() + i, rule.vars[i]) != rule.vars.begin() + i)
       return what + "variable '" + rule.vars[i] + "' is declared twice";
   }
   for (const Fact& condition : rule.conditions) {
     if (!condition.params.empty())
-      return what + "condition " + toString(condition) + " has parameters; conditions match tuples only";
+      return what + "condition " + toString(condition) +
+             " has parameters; conditions match tuples only";
     if (condition.value)
-      return what + "condition " + toString(condition) + " has a value; conditions match tuples only";
+      return what + "condition " + toString(condition) +
+             " has a value; conditions match tuples only";
   }
   auto boundByCondition = [&](const std::string& var) {
     return std::any_of(rule.conditions.begin(), rule.conditions.end(), [&](const Fact& c) {

@@ -52,7 +52,8 @@ std::vector<Fact> factsOf(const YAML::Node& node, const std::string& file,
 
 Rule ruleOf(const YAML::Node& node, std::size_t index, const std::string& file) {
   std::string where = "rules[" + std::to_string(index) + "]";
-  if (!node.IsMap()) failAt(node, file, where + " must be a map with keys name, vars, if, then, max_fires");
+  if (!node.IsMap())
+    failAt(node, file, where + " must be a map with keys name, vars, if, then, max_fires");
   Rule rule;
   rule.origin = file + ":" + std::to_string(node.Mark().line + 1);
   bool haveThen = false;
@@ -116,9 +117,10 @@ class RuleTextReader {
       int line = parser_.line(), column = parser_.column();
       std::string_view word = parser_.readSymbol();
       if (word != "Rule")
-        parser_.failAt(at, "expected a fact '(...)' or 'Rule {', found '" +
-                               std::string(word.empty() ? std::string(1, parser_.peek())
-                                                        : std::string(word)) + "'");
+        parser_.failAt(
+            at, "expected a fact '(...)' or 'Rule {', found '" +
+                    std::string(word.empty() ? std::string(1, parser_.peek()) : std::string(word)) +
+                    "'");
       Rule rule = readRule(line);
       if (rules.find(rule.name))
         throw InputError(source_, line, column, "rule name '" + rule.name + "' is used twice");
@@ -161,7 +163,8 @@ class RuleTextReader {
     parser_.expect('{', std::string("to start the ") + what + " block");
     std::vector<Fact> facts;
     for (parser_.skipSpace(); !parser_.accept('}'); parser_.skipSpace()) {
-      if (parser_.atEnd()) parser_.fail(std::string("expected '}' to close the ") + what + " block");
+      if (parser_.atEnd())
+        parser_.fail(std::string("expected '}' to close the ") + what + " block");
       if (where) where->push_back({parser_.line(), parser_.column()});
       facts.push_back(parser_.readFact());
     }
@@ -173,14 +176,16 @@ class RuleTextReader {
     for (std::size_t i = 0; i < rule.effects.size(); ++i) {
       for (const std::string& symbol : rule.effects[i].symbols) {
         if (!rule.isVariable(symbol)) continue;
-        bool bound = std::any_of(rule.conditions.begin(), rule.conditions.end(), [&](const Fact& c) {
-          return !c.negated &&
-                 std::find(c.symbols.begin(), c.symbols.end(), symbol) != c.symbols.end();
-        });
+        bool bound =
+            std::any_of(rule.conditions.begin(), rule.conditions.end(), [&](const Fact& c) {
+              return !c.negated &&
+                     std::find(c.symbols.begin(), c.symbols.end(), symbol) != c.symbols.end();
+            });
         if (!bound)
           throw InputError(source_, where[i].line, where[i].column,
                            "rule '" + rule.name + "': variable '" + symbol + "' in effect " +
-                               toString(rule.effects[i]) + " is not bound by any positive condition");
+                               toString(rule.effects[i]) +
+                               " is not bound by any positive condition");
       }
     }
   }
@@ -198,8 +203,8 @@ RuleSet parseRulesYaml(const YAML::Node& rulesNode, const std::string& file) {
   for (std::size_t i = 0; i < rulesNode.size(); ++i) {
     Rule rule = ruleOf(rulesNode[i], i, file);
     if (rules.find(rule.name))
-      failAt(rulesNode[i], file, "rules[" + std::to_string(i) + "]: rule name '" + rule.name +
-                                     "' is used twice");
+      failAt(rulesNode[i], file,
+             "rules[" + std::to_string(i) + "]: rule name '" + rule.name + "' is used twice");
     rules.add(std::move(rule));
   }
   return rules;

@@ -4,10 +4,10 @@
 //   # blocks world
 //   Rule { X, Y, { (on X Y) (clear X) } { (on X Y)! (inhand X) } }
 //   (on a b)            facts may stand between the rules
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <string_view>
-
-#include <yaml-cpp/yaml.h>
 
 #include "relational/RuleSet.h"
 
