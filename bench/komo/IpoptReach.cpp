@@ -45,8 +45,7 @@ class ReachNlp : public Ipopt::TNLP {
     style = C_STYLE;
     return true;
   }
-  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl,
-                       Number* gu) override {
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
     for (int i = 0; i < n; ++i) {
       const int j = i % p_.n;
       const bool limited =
@@ -94,8 +93,8 @@ class ReachNlp : public Ipopt::TNLP {
     distances(x, nullptr, values);
     return true;
   }
-  bool eval_h(Index n, const Number* x, bool, Number objFactor, Index, const Number*, bool,
-              Index, Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index n, const Number* x, bool, Number objFactor, Index, const Number*, bool, Index,
+              Index* iRow, Index* jCol, Number* values) override {
     const int bw = e_.hessian.bandwidth();
     if (!values) {
       for (int i = 0, k = 0; i < n; ++i)

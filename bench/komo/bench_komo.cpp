@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     }
     const Quality k = assess(problem, r.x);
     const double komoMs = median(times);
-    std::printf("| %d | %.2f | %d | %.4f | %.1e | %s", T, komoMs, r.iterations, k.cost,
-                k.violation, k.reachExcess <= 0 ? "yes" : "no");
+    std::printf("| %d | %.2f | %d | %.4f | %.1e | %s", T, komoMs, r.iterations, k.cost, k.violation,
+                k.reachExcess <= 0 ? "yes" : "no");
 #ifdef KOMO_BENCH_IPOPT
     std::vector<double> ipoptTimes;
     bench::IpoptOutcome ip;
@@ -111,8 +111,8 @@ int main(int argc, char** argv) {
     const double ipoptMs = median(ipoptTimes);
     if (ip.x.size() == problem.variables()) {
       const Quality q = assess(problem, ip.x);
-      std::printf(" | %.2f | %d | %.4f | %.1e | %.1fx", ipoptMs, ip.iterations, q.cost,
-                  q.violation, ipoptMs / komoMs);
+      std::printf(" | %.2f | %d | %.4f | %.1e | %.1fx", ipoptMs, ip.iterations, q.cost, q.violation,
+                  ipoptMs / komoMs);
     } else {
       std::printf(" | failed (%s) | | | |", ip.status.c_str());
     }

@@ -8,7 +8,9 @@ namespace relact::geometry {
 
 namespace {
 
-double signOf(double x) { return x < 0 ? -1.0 : 1.0; }
+double signOf(double x) {
+  return x < 0 ? -1.0 : 1.0;
+}
 
 /// Distances in the shape's own frame; the normal is in that frame too.
 PointDistance boxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& halfSize) {
@@ -49,8 +51,7 @@ PointDistance cylinderDistance(const Eigen::Vector3d& p, double radius, double h
 }
 
 /// Distance to a ball of `radius` around `centre`.
-PointDistance ballDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& centre,
-                           double radius) {
+PointDistance ballDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, double radius) {
   const Eigen::Vector3d v = p - centre;
   const double n = v.norm();
   PointDistance out;

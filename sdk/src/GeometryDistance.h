@@ -10,14 +10,14 @@
 namespace relact::geometry {
 
 struct PointDistance {
-  double distance = 0.0;    ///< signed: negative inside the shape
-  Eigen::Vector3d normal;   ///< gradient of the distance w.r.t. the point (unit)
+  double distance = 0.0;   ///< signed: negative inside the shape
+  Eigen::Vector3d normal;  ///< gradient of the distance w.r.t. the point (unit)
 };
 
 struct SegmentDistance {
-  double distance = 0.0;    ///< min over the segment of the signed point distance
-  Eigen::Vector3d normal;   ///< gradient at the closest point
-  double t = 0.0;           ///< closest point = a + t (b - a)
+  double distance = 0.0;   ///< min over the segment of the signed point distance
+  Eigen::Vector3d normal;  ///< gradient at the closest point
+  double t = 0.0;          ///< closest point = a + t (b - a)
 };
 
 /// Signed distance of world point p to `shape` placed at world pose `pose`.

@@ -13,7 +13,9 @@ namespace relact {
 
 namespace {
 
-bool isMoving(JointType type) { return type != JointType::Fixed; }
+bool isMoving(JointType type) {
+  return type != JointType::Fixed;
+}
 
 std::string jointLabel(const KinematicJoint& j, std::size_t index) {
   return "joint " + std::to_string(index) + (j.name.empty() ? "" : " '" + j.name + "'");
@@ -96,8 +98,8 @@ KinematicModel::KinematicModel(std::vector<std::string> links, std::vector<Kinem
 
 int KinematicModel::addFrame(const std::string& name, int link, const Eigen::Isometry3d& offset) {
   if (link < 0 || link >= static_cast<int>(links_.size()))
-    throw std::invalid_argument("KinematicModel::addFrame: frame '" + name +
-                                "' on unknown link " + std::to_string(link));
+    throw std::invalid_argument("KinematicModel::addFrame: frame '" + name + "' on unknown link " +
+                                std::to_string(link));
   if (frameId(name) != -1)
     throw std::invalid_argument("KinematicModel::addFrame: frame '" + name + "' exists already");
   frames_.push_back({name, link, offset});

@@ -8,8 +8,8 @@
 
 namespace relact::testarms {
 
-inline Eigen::Isometry3d transform(double x, double y, double z, double roll = 0,
-                                   double pitch = 0, double yaw = 0) {
+inline Eigen::Isometry3d transform(double x, double y, double z, double roll = 0, double pitch = 0,
+                                   double yaw = 0) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(x, y, z);
   T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -85,8 +85,8 @@ inline KinematicModel arm7() {
   std::vector<CollisionBody> bodies;
   std::vector<std::string> links = {"link0"};
   for (int i = 0; i < 7; ++i) {
-    KinematicJoint j = revolute("joint" + std::to_string(i + 1), i, i + 1,
-                                transform(0, 0, z[i]), limits[i]);
+    KinematicJoint j =
+        revolute("joint" + std::to_string(i + 1), i, i + 1, transform(0, 0, z[i]), limits[i]);
     j.axis = axes[i];
     joints.push_back(j);
     links.push_back("link" + std::to_string(i + 1));

@@ -43,8 +43,8 @@ KinematicModel pointRobot(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
                         Eigen::Isometry3d::Identity());
 }
 
-double distanceAt(const KinematicModel& m, KinematicData& d, const Eigen::VectorXd& q,
-                  int body, const ObjectInfo& o, Eigen::VectorXd& grad) {
+double distanceAt(const KinematicModel& m, KinematicData& d, const Eigen::VectorXd& q, int body,
+                  const ObjectInfo& o, Eigen::VectorXd& grad) {
   m.forwardKinematics(q, d);
   return m.distance(d, body, o, grad);
 }

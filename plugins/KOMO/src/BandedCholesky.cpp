@@ -17,7 +17,9 @@ void BandedMatrix::addDiagonalBlock(int offset, const Eigen::Ref<const Eigen::Ma
     for (int c = std::max(0, r - p_); c <= r; ++c) at(offset + r, offset + c) += block(r, c);
 }
 
-void BandedMatrix::addToDiagonal(double value) { band_.col(p_).array() += value; }
+void BandedMatrix::addToDiagonal(double value) {
+  band_.col(p_).array() += value;
+}
 
 void BandedMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y.setZero(size_);

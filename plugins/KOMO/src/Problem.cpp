@@ -34,9 +34,9 @@ Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::Vecto
                  const std::vector<ObjectInfo>& objects)
     : model(m), T(specs.T), n(m.dof()), k(specs.k), tau(specs.duration / specs.T), q0(start) {
   if (q0.size() != n)
-    throw SpecsError(specs.file, 0, "", "the robot's configuration has size " +
-                                            std::to_string(q0.size()) + ", the model " +
-                                            std::to_string(n) + " joints");
+    throw SpecsError(specs.file, 0, "",
+                     "the robot's configuration has size " + std::to_string(q0.size()) +
+                         ", the model " + std::to_string(n) + " joints");
   for (int t = 1; t <= T; ++t) {
     differences.push_back({t, k, specs.smoothnessWeight * std::pow(tau, 0.5 - k)});
     if (specs.velocityWeight > 0 && k > 1)
@@ -60,9 +60,9 @@ Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::Vecto
     } else {
       const ObjectInfo* o = findObject(objects, r.targetObject);
       if (!o)
-        throw SpecsError(specs.file, r.line, key + ".target",
-                         "no world object '" + r.targetObject + "' (objects: " +
-                             objectNames(objects) + ")");
+        throw SpecsError(
+            specs.file, r.line, key + ".target",
+            "no world object '" + r.targetObject + "' (objects: " + objectNames(objects) + ")");
       task.target = o->pose.translation() + r.offset;
       task.description = r.frame + " -> " + r.targetObject;
     }
@@ -156,8 +156,7 @@ void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evalu
     for (int s = 0; s <= d.order; ++s) {
       const int ts = d.t - s;
       if (ts >= 1)
-        out.gradient.segment((ts - 1) * n, n) +=
-            d.scale * kDifference[d.order][s] * blockGradient_;
+        out.gradient.segment((ts - 1) * n, n) += d.scale * kDifference[d.order][s] * blockGradient_;
     }
   }
 }

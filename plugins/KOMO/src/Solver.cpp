@@ -67,14 +67,15 @@ class AugmentedLagrangian {
         return finish(r, Status::NumericalFailure, "NaN in the objective or the step");
       ++r.iterations;
       // Levenberg: trust the Gauss-Newton model more after a full step, less after a failure.
-      damping = accepted ? std::max(damping * (alpha_ == 1.0 ? 0.2 : 1.0), minDamping())
-                         : damping * 4;
+      damping =
+          accepted ? std::max(damping * (alpha_ == 1.0 ? 0.2 : 1.0), minDamping()) : damping * 4;
       if (accepted) ++inner;
       if (log) log({r.iterations, outer, current_.cost, current_.maxViolation, used, accepted});
       const double decrease = before - current_.merit;
       const bool small = (accepted && alpha_ * stepNorm_ < o_.stepTolerance) ||
                          (accepted && decrease < 1e-4 * std::abs(current_.merit));
-      const bool stuck = !accepted && damping > 1e10 * std::max(1.0, meanDiagonal(current_.hessian));
+      const bool stuck =
+          !accepted && damping > 1e10 * std::max(1.0, meanDiagonal(current_.hessian));
       if (!small && !stuck && inner < o_.innerSteps) continue;
       if (current_.maxViolation <= o_.constraintTolerance && (small || stuck))
         return finish(r, Status::Converged, "");
@@ -85,9 +86,9 @@ class AugmentedLagrangian {
       inner = 0;
       if (stuck) damping = minDamping();
     }
-    return finish(r, Status::MaxIterations,
-                  "no feasible solution within " + std::to_string(o_.maxIterations) +
-                      " iterations");
+    return finish(
+        r, Status::MaxIterations,
+        "no feasible solution within " + std::to_string(o_.maxIterations) + " iterations");
   }
 
  private:
@@ -130,8 +131,7 @@ class AugmentedLagrangian {
   /// lambda <- max(0, lambda + mu g); raise mu when the violation fell too slowly.
   void updateMultipliers(double previousViolation) {
     m_.lambda = (m_.lambda + m_.mu * current_.g).cwiseMax(0.0);
-    if (current_.maxViolation > 0.25 * previousViolation && m_.mu < 1e2 * o_.penalty)
-      m_.mu *= 4;
+    if (current_.maxViolation > 0.25 * previousViolation && m_.mu < 1e2 * o_.penalty) m_.mu *= 4;
   }
 
   Result& finish(Result& r, Status status, const std::string& message) {
@@ -182,8 +182,8 @@ double reachExcess(const Problem& p, const Eigen::MatrixXd& trajectory, std::str
         excess = error - r.tolerance;
         if (worst) {
           std::ostringstream s;
-          s << r.description << " is " << error << " m off at t=" << t * p.tau
-            << " s (tolerance " << r.tolerance << " m)";
+          s << r.description << " is " << error << " m off at t=" << t * p.tau << " s (tolerance "
+            << r.tolerance << " m)";
           *worst = s.str();
         }
       }
@@ -197,8 +197,8 @@ std::string rejectionReason(const Problem& p, const SolverOptions& o, const Resu
   if (!r.trajectory.allFinite()) return "the trajectory contains NaN";
   std::ostringstream s;
   if (r.maxViolation > o.constraintTolerance) {
-    s << "no feasible solution: a constraint is violated by " << r.maxViolation
-      << " (tolerance " << o.constraintTolerance << ") after " << r.iterations << " iterations";
+    s << "no feasible solution: a constraint is violated by " << r.maxViolation << " (tolerance "
+      << o.constraintTolerance << ") after " << r.iterations << " iterations";
     return s.str();
   }
   std::string worst;

@@ -12,8 +12,8 @@ namespace relact::komo {
 
 SpecsError::SpecsError(const std::string& file, int line, const std::string& key,
                        const std::string& what)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
-                         ": " + (key.empty() ? std::string() : "key '" + key + "': ") + what),
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                         (key.empty() ? std::string() : "key '" + key + "': ") + what),
       key_(key),
       line_(line) {}
 
@@ -26,7 +26,9 @@ struct Node {
   const std::string& file;
 
   int line() const { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
-  [[noreturn]] void fail(const std::string& what) const { throw SpecsError(file, line(), path, what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw SpecsError(file, line(), path, what);
+  }
   Node child(const std::string& key) const {
     return {node[key], path.empty() ? key : path + "." + key, file};
   }
@@ -177,8 +179,8 @@ Specs parseSpecs(const std::string& yaml, const std::string& file) {
     throw SpecsError(file, e.mark.line + 1, "", "not valid YAML: " + e.msg);
   }
   Node top{root, "", file};
-  top.requireKeys({"T", "duration", "k", "output", "objectives", "constraints",
-                   "smoothness_weight", "velocity_weight", "solver"});
+  top.requireKeys({"T", "duration", "k", "output", "objectives", "constraints", "smoothness_weight",
+                   "velocity_weight", "solver"});
   Specs s;
   s.file = file;
   for (const char* key : {"T", "duration", "objectives"})
@@ -190,8 +192,7 @@ Specs parseSpecs(const std::string& yaml, const std::string& file) {
   if (s.k != 1 && s.k != 2) top.child("k").fail("the Markov order must be 1 or 2");
   if (top.has("output")) s.output = top.child("output").string();
   if (s.output.empty()) top.child("output").fail("must not be empty");
-  if (top.has("smoothness_weight"))
-    s.smoothnessWeight = top.child("smoothness_weight").positive();
+  if (top.has("smoothness_weight")) s.smoothnessWeight = top.child("smoothness_weight").positive();
   if (top.has("velocity_weight")) s.velocityWeight = top.child("velocity_weight").nonNegative();
   parseObjectives(top.child("objectives"), s);
   if (s.reach.empty() && s.rest.empty()) top.child("objectives").fail("no objective given");

@@ -20,7 +20,8 @@ void writeTrajectory(const std::string& path, const std::vector<std::string>& jo
   std::fprintf(f, "\n");
   for (Eigen::Index t = 0; t < trajectory.cols(); ++t) {
     std::fprintf(f, "%.17g", static_cast<double>(t) * dt);
-    for (Eigen::Index j = 0; j < trajectory.rows(); ++j) std::fprintf(f, " %.17g", trajectory(j, t));
+    for (Eigen::Index j = 0; j < trajectory.rows(); ++j)
+      std::fprintf(f, " %.17g", trajectory(j, t));
     std::fprintf(f, "\n");
   }
   const bool ok = std::ferror(f) == 0;

@@ -1,5 +1,6 @@
-// KOMO through komo_core, on a hand-built copy of configs/robots/arm7.urdf (iiwa-like 7-DOF) in the reference scene
-// (SPEC §8: table, objA, obstacle). Results are checked independently with the kinematics.
+// KOMO through komo_core, on a hand-built copy of configs/robots/arm7.urdf (iiwa-like 7-DOF) in the
+// reference scene (SPEC §8: table, objA, obstacle). Results are checked independently with the
+// kinematics.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 

@@ -74,12 +74,12 @@ struct Multipliers {
 
 /// The result of one evaluation, with preallocated storage for the Gauss-Newton model.
 struct Evaluation {
-  double cost = 0;          ///< f(x)
-  double merit = 0;         ///< f(x) + (mu/2) sum max(0, g + lambda/mu)^2
-  double maxViolation = 0;  ///< max(0, max g)
-  Eigen::VectorXd g;        ///< constraint values, T x constraintsPerStep
-  BandedMatrix hessian;     ///< J^T J of the merit's squared features (half the GN Hessian)
-  Eigen::VectorXd gradient; ///< J^T phi (half the gradient)
+  double cost = 0;           ///< f(x)
+  double merit = 0;          ///< f(x) + (mu/2) sum max(0, g + lambda/mu)^2
+  double maxViolation = 0;   ///< max(0, max g)
+  Eigen::VectorXd g;         ///< constraint values, T x constraintsPerStep
+  BandedMatrix hessian;      ///< J^T J of the merit's squared features (half the GN Hessian)
+  Eigen::VectorXd gradient;  ///< J^T phi (half the gradient)
 };
 
 /// Evaluates features and their Jacobians; allocation-free after construction.
@@ -87,8 +87,7 @@ class Evaluator {
  public:
   explicit Evaluator(const Problem& problem);
   Evaluation makeEvaluation() const;
-  void evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
-                Evaluation& out);
+  void evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool derivatives, Evaluation& out);
 
  private:
   void addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out);

@@ -9,11 +9,11 @@ namespace relact::komo {
 
 struct IterationLog {
   int iteration = 0;
-  int outer = 0;             ///< augmented Lagrangian round
-  double cost = 0;           ///< objective f of the current iterate
-  double maxViolation = 0;   ///< largest constraint violation of the current iterate
-  double damping = 0;        ///< Levenberg damping used for this step
-  bool accepted = false;     ///< whether the step lowered the merit
+  int outer = 0;            ///< augmented Lagrangian round
+  double cost = 0;          ///< objective f of the current iterate
+  double maxViolation = 0;  ///< largest constraint violation of the current iterate
+  double damping = 0;       ///< Levenberg damping used for this step
+  bool accepted = false;    ///< whether the step lowered the merit
 };
 
 enum class Status { Converged, Stopped, MaxIterations, NumericalFailure };

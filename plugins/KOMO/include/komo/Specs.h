@@ -33,9 +33,9 @@ struct ReachObjective {
   Eigen::Vector3d targetPoint = Eigen::Vector3d::Zero();
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   TimeWindow time;
-  double weight = 100.0;     ///< scales the position error (m) in the sum of squares
-  double tolerance = 0.01;   ///< largest acceptable error of the result (m)
-  int line = 0;              ///< YAML line, for messages
+  double weight = 100.0;    ///< scales the position error (m) in the sum of squares
+  double tolerance = 0.01;  ///< largest acceptable error of the result (m)
+  int line = 0;             ///< YAML line, for messages
 };
 
 /// Zero joint velocity over a window (usually the end).
@@ -51,12 +51,12 @@ struct CollisionConstraint {
 };
 
 struct SolverOptions {
-  int maxIterations = 200;             ///< Gauss-Newton steps in total
-  double constraintTolerance = 1e-3;   ///< largest acceptable violation (m or rad)
-  double penalty = 1e2;                ///< initial augmented Lagrangian penalty mu
-  double maxStep = 0.5;                ///< largest joint change per step (rad), a trust region
-  double stepTolerance = 1e-4;         ///< an inner loop ends when steps get this small (rad)
-  int innerSteps = 30;                 ///< Gauss-Newton steps per multiplier update, at most
+  int maxIterations = 200;            ///< Gauss-Newton steps in total
+  double constraintTolerance = 1e-3;  ///< largest acceptable violation (m or rad)
+  double penalty = 1e2;               ///< initial augmented Lagrangian penalty mu
+  double maxStep = 0.5;               ///< largest joint change per step (rad), a trust region
+  double stepTolerance = 1e-4;        ///< an inner loop ends when steps get this small (rad)
+  int innerSteps = 30;                ///< Gauss-Newton steps per multiplier update, at most
 };
 
 struct Specs {
