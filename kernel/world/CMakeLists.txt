@@ -1,0 +1,19 @@
+# relact_world: the Simbody world (SPEC §6). Simbody's headers stay in the .cpp files and the
+# internal headers (SimbodyRobot.h, JointDriver.h, ContactForce.h); the public ones are Eigen-only.
+add_library(relact_world STATIC
+  WorldSpec.cpp
+  UrdfRobot.cpp
+  SimbodyRobot.cpp
+  JointDriver.cpp
+  ContactForce.cpp
+  SimWorld.cpp)
+add_library(relact::world ALIAS relact_world)
+target_include_directories(relact_world PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+# Simbody's imported targets carry its include directory; mark it SYSTEM so its warnings stay out.
+target_include_directories(relact_world SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+target_link_libraries(relact_world
+  PUBLIC relact::sdk relact_common yaml-cpp Eigen3::Eigen
+  PRIVATE ${Simbody_LIBRARIES} urdfdom::urdfdom_model)
+# Debian's Simbody 3.7 changes class layouts under NDEBUG (segfault in realizeTopology, SPEC §6):
+# everything that includes Simbody is built with NDEBUG undefined.
+target_compile_options(relact_world PRIVATE -UNDEBUG)

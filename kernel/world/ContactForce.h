@@ -1,0 +1,75 @@
+#pragma once
+// INTERNAL (includes Simbody): penalty contact between spheres (on robot links and free
+// objects) and the scenario's primitive objects, as one Simbody force. See docs/world.md for
+// why this and not Simbody's CompliantContactSubsystem.
+#include <Simbody.h>
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "relact/Shapes.h"
+#include "relact/World.h"
+
+namespace relact::internal {
+
+/// A contact sphere fixed on a body.
+struct ContactSphere {
+  SimTK::MobilizedBodyIndex body;
+  SimTK::Vec3 center;  ///< body frame
+  double radius = 0;
+  std::string owner;  ///< link or object name, for ContactInfo
+  int object = -1;    ///< index of the object it belongs to, -1 for a robot link
+};
+
+/// An object's shape as the spheres meet it.
+struct ContactShape {
+  relact::Shape shape;
+  SimTK::MobilizedBodyIndex body;  ///< Ground for a fixed object
+  SimTK::Transform pose;           ///< fixed objects: in Ground (moveObject changes it)
+  double boundingRadius = 0;
+  std::string name;
+};
+
+/// One sphere-shape pair that may touch, with its spring, damper and friction regularisation
+/// chosen from the pair's effective mass so the explicit step stays stable.
+struct ContactPair {
+  int sphere = -1, shape = -1;
+  double stiffness = 0, damping = 0, frictionDamping = 0;
+};
+
+struct ContactData {
+  std::vector<ContactSphere> spheres;
+  std::vector<ContactShape> shapes;
+  std::vector<ContactPair> pairs;
+  double friction = 0.5;
+  mutable std::mutex poseMutex;                       ///< guards shapes[i].pose of fixed objects
+  mutable std::vector<relact::ContactInfo> touching;  ///< of the last evaluation
+};
+
+/// Signed distance from point p (shape frame) to the shape's surface, and the outward normal.
+double signedDistance(const relact::Shape& shape, const SimTK::Vec3& p, SimTK::Vec3& normal);
+
+/// Radius of the sphere around the shape's origin that contains it.
+double boundingRadius(const relact::Shape& shape);
+
+class ContactForce : public SimTK::Force::Custom::Implementation {
+ public:
+  ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const ContactData& data);
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& particleForces,
+                 SimTK::Vector& mobilityForces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  void applyPair(const SimTK::State& state, const ContactPair& pair,
+                 const SimTK::Transform& shapePose,
+                 SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+  void record(const std::string& a, const std::string& b, double depth) const;
+
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  const ContactData& data_;
+};
+
+}  // namespace relact::internal

@@ -1,0 +1,471 @@
+#include "world/SimWorld.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/InputError.h"
+#include "world/ContactForce.h"
+#include "world/JointDriver.h"
+#include "world/SimbodyRobot.h"
+#include "world/UrdfRobot.h"
+
+namespace relact::internal {
+namespace {
+
+/// Contact springs ring at kContactFrequencyTimesStep / step for the pair's effective mass:
+/// explicit integration is stable below 2 / step, and several contacts can share a body.
+constexpr double kContactFrequencyTimesStep = 0.3;
+constexpr double kContactDampingRatio = 0.5;
+/// Viscous joint damping d on inertia I is stable for d * step / I < 2; keep it below this.
+constexpr double kMaxDampingTimesStepPerInertia = 0.5;
+
+relact::ObjectInfo objectAt(relact::ObjectInfo info, const SimTK::Transform& pose) {
+  info.pose = fromSimbody(pose);
+  return info;
+}
+
+SimTK::Inertia solidInertia(const relact::Shape& s, double mass) {
+  switch (s.type) {
+    case relact::ShapeType::Box: {
+      const Eigen::Vector3d sq = s.size.cwiseProduct(s.size);
+      return SimTK::Inertia(mass / 12 * (sq.y() + sq.z()), mass / 12 * (sq.x() + sq.z()),
+                            mass / 12 * (sq.x() + sq.y()));
+    }
+    case relact::ShapeType::Sphere:
+      return SimTK::Inertia(0.4 * mass * s.radius * s.radius);
+    case relact::ShapeType::Cylinder:
+    case relact::ShapeType::Capsule: {
+      const double side = mass * (3 * s.radius * s.radius + s.length * s.length) / 12;
+      return SimTK::Inertia(side, side, mass * s.radius * s.radius / 2);
+    }
+  }
+  return SimTK::Inertia(0);
+}
+
+/// Spheres along a capsule, no farther apart than their radius, so the surface between two of
+/// them dips by at most 13 % of the radius.
+std::vector<SimTK::Vec3> spheresAlong(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                      double radius) {
+  const double length = (b - a).norm();
+  const int count = 1 + static_cast<int>(std::ceil(length / std::max(radius, 1e-3)));
+  std::vector<SimTK::Vec3> centers;
+  for (int i = 0; i < count; ++i) {
+    const double s = count == 1 ? 0.5 : static_cast<double>(i) / (count - 1);
+    centers.push_back(toSimbody(Eigen::Vector3d(a + s * (b - a))));
+  }
+  return centers;
+}
+
+/// Contact spheres of a free object against other objects: itself for a sphere, small spheres
+/// in the corners of a box and around the rims of a cylinder (what it rests on).
+std::vector<std::pair<SimTK::Vec3, double>> objectSpheres(const relact::Shape& s) {
+  std::vector<std::pair<SimTK::Vec3, double>> out;
+  if (s.type == relact::ShapeType::Sphere) {
+    out.push_back({SimTK::Vec3(0), s.radius});
+  } else if (s.type == relact::ShapeType::Box) {
+    const double r = s.size.minCoeff() / 10;
+    const Eigen::Vector3d inner = s.size / 2 - Eigen::Vector3d::Constant(r);
+    for (int corner = 0; corner < 8; ++corner)
+      out.push_back(
+          {SimTK::Vec3(corner & 1 ? inner.x() : -inner.x(), corner & 2 ? inner.y() : -inner.y(),
+                       corner & 4 ? inner.z() : -inner.z()),
+           r});
+  } else {
+    const double r = std::min(s.radius, s.length / 2) / 5;
+    for (int end = -1; end <= 1; end += 2)
+      for (int k = 0; k < 8; ++k) {
+        const double angle = k * SimTK::Pi / 4;
+        out.push_back({SimTK::Vec3((s.radius - r) * std::cos(angle),
+                                   (s.radius - r) * std::sin(angle), end * (s.length / 2 - r)),
+                       r});
+      }
+  }
+  return out;
+}
+
+}  // namespace
+
+/// relact::Robot, answered from SimWorld's snapshot.
+class SimRobot : public relact::Robot {
+ public:
+  explicit SimRobot(SimWorld::Impl& world) : world_(world) {}
+  int dof() const override;
+  const relact::KinematicModel& model() const override;
+  relact::RobotState state() const override;
+  void setReference(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) override;
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> reference() const override;
+
+ private:
+  SimWorld::Impl& world_;
+};
+
+struct Snapshot {
+  double time = 0;
+  relact::RobotState robot;
+  std::vector<relact::ObjectInfo> objects;
+  std::vector<relact::ContactInfo> contacts;
+};
+
+struct SimWorld::Impl {
+  WorldSpec spec;
+  RobotDescription description;
+  std::shared_ptr<const relact::KinematicModel> model;
+  std::vector<std::string> warnings;
+  // Shared with the forces inside `system`, so declared (and destroyed) outside it.
+  JointDriverData driver;
+  ContactData contact;
+  SimbodyRobot robot;
+  std::vector<SimTK::MobilizedBody> objectBodies;  ///< per object; Ground for a fixed one
+
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  std::unique_ptr<SimTK::Force::Gravity> gravity;
+  std::unique_ptr<SimTK::Integrator> integrator;
+  double step = 1e-3;
+  long long steps = 0;  ///< time = steps * step, without round-off drift
+
+  std::mutex stepMutex;  ///< advanceTo / moveObject
+  mutable std::mutex snapshotMutex;
+  Snapshot snapshot;
+  SimRobot robotView{*this};
+
+  void build();
+  void buildRobot(const RobotSpec& robotSpec);
+  void buildObjects();
+  void setUpDriver(const RobotSpec& robotSpec);
+  void setUpContactPairs(const SimTK::State& state);
+  Eigen::VectorXd initialConfiguration(const RobotSpec& robotSpec) const;
+  double pointEffectiveMass(const SimTK::State& state, const SimTK::Matrix& MInv,
+                            SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station) const;
+  void makeIntegrator(const SimTK::State& state);
+  void updateSnapshot();
+  void stepOnce();
+};
+
+void SimWorld::Impl::buildRobot(const RobotSpec& robotSpec) {
+  description = loadRobotDescription(robotSpec.urdfPath);
+  warnings = description.warnings;
+  model = buildKinematicModel(description, robotSpec.frames, robotSpec.basePose);
+  robot = addRobotToSimbody(matter, forces, description, robotSpec.basePose);
+  for (const relact::CollisionBody& body : model->collisionBodies()) {
+    if (robot.groundFixed[body.link]) continue;  // welded to ground: nothing to push
+    for (const SimTK::Vec3& c : spheresAlong(body.a, body.b, body.radius))
+      contact.spheres.push_back({robot.links[body.link].getMobilizedBodyIndex(), c, body.radius,
+                                 model->linkNames()[body.link], -1});
+  }
+}
+
+void SimWorld::Impl::buildObjects() {
+  for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+    const ObjectSpec& object = spec.objects[i];
+    const relact::ObjectInfo& info = object.info;
+    ContactShape shape{info.shape, SimTK::GroundIndex, toSimbody(info.pose),
+                       boundingRadius(info.shape), info.name};
+    if (info.fixed) {
+      objectBodies.push_back(matter.updGround());
+    } else {
+      const SimTK::Body::Rigid body(SimTK::MassProperties(object.mass, SimTK::Vec3(0),
+                                                          solidInertia(info.shape, object.mass)));
+      objectBodies.push_back(SimTK::MobilizedBody::Free(matter.updGround(), body));
+      shape.body = objectBodies.back().getMobilizedBodyIndex();
+      for (const auto& [center, radius] : objectSpheres(info.shape))
+        contact.spheres.push_back({shape.body, center, radius, info.name, static_cast<int>(i)});
+    }
+    contact.shapes.push_back(shape);
+  }
+}
+
+Eigen::VectorXd SimWorld::Impl::initialConfiguration(const RobotSpec& robotSpec) const {
+  const int dof = model->dof();
+  const SourceLocation& w = robotSpec.q0Where;
+  if (robotSpec.q0.size() == 0)
+    return Eigen::VectorXd::Zero(dof).cwiseMax(model->lowerLimits()).cwiseMin(model->upperLimits());
+  if (robotSpec.q0.size() != dof)
+    throw InputError(w.file, w.line, w.column,
+                     "q0 has " + std::to_string(robotSpec.q0.size()) + " values but " +
+                         robotSpec.urdfPath + " has " + std::to_string(dof) + " joints");
+  for (int i = 0; i < dof; ++i) {
+    const double lo = model->lowerLimits()[i], hi = model->upperLimits()[i];
+    if (robotSpec.q0[i] < lo - 1e-9 || robotSpec.q0[i] > hi + 1e-9) {
+      std::ostringstream msg;
+      msg << "q0[" << i << "] = " << robotSpec.q0[i] << " is outside the limits [" << lo << ", "
+          << hi << "] of joint '" << model->jointNames()[i] << "'";
+      throw InputError(w.file, w.line, w.column, msg.str());
+    }
+  }
+  return robotSpec.q0;
+}
+
+void SimWorld::Impl::setUpDriver(const RobotSpec& robotSpec) {
+  const int dof = model->dof();
+  driver.spec = robotSpec.driver;
+  driver.lower = model->lowerLimits();
+  driver.upper = model->upperLimits();
+  driver.effort = model->effortLimits();
+  for (int i = 0; i < dof; ++i)
+    if (!(driver.effort[i] > 0)) driver.effort[i] = std::numeric_limits<double>::infinity();
+  driver.damping = Eigen::VectorXd::Zero(dof);
+  for (const relact::KinematicJoint& joint : model->joints())
+    if (joint.qIndex >= 0) driver.damping[joint.qIndex] = description.damping[joint.childLink - 1];
+  driver.qdotRef = Eigen::VectorXd::Zero(dof);
+  driver.applied = Eigen::VectorXd::Zero(dof);
+  // The force subsystem owns the implementation; the handle may go.
+  SimTK::Force::Custom(forces, new JointDriver(matter, *gravity, robot, driver));
+}
+
+double SimWorld::Impl::pointEffectiveMass(const SimTK::State& state, const SimTK::Matrix& MInv,
+                                          SimTK::MobilizedBodyIndex body,
+                                          const SimTK::Vec3& station) const {
+  SimTK::Matrix J;
+  matter.calcStationJacobian(state, body, station, J);
+  Eigen::Matrix3d mobility = Eigen::Matrix3d::Zero();  // J M^-1 J^T: inverse operational mass
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < J.ncol(); ++i)
+        for (int k = 0; k < J.ncol(); ++k) mobility(r, c) += J(r, i) * MInv(i, k) * J(c, k);
+  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(mobility).eigenvalues()(2);
+  return largest > 0 ? 1.0 / largest : std::numeric_limits<double>::infinity();
+}
+
+void SimWorld::Impl::setUpContactPairs(const SimTK::State& state) {
+  SimTK::Matrix MInv;
+  matter.calcMInv(state, MInv);
+  const double omega = kContactFrequencyTimesStep / step;
+  std::vector<double> sphereMass;
+  for (const ContactSphere& s : contact.spheres)
+    sphereMass.push_back(pointEffectiveMass(state, MInv, s.body, s.center));
+  for (std::size_t s = 0; s < contact.spheres.size(); ++s) {
+    const ContactSphere& sphere = contact.spheres[s];
+    for (std::size_t t = 0; t < contact.shapes.size(); ++t) {
+      const int target = static_cast<int>(t);
+      if (sphere.object == target) continue;
+      const bool bothFree = sphere.object >= 0 && !spec.objects[t].info.fixed;
+      if (bothFree) {
+        // Two free objects meet once: through the sphere-shaped one if there is one.
+        const bool mineIsSphere = spec.objects[sphere.object].info.shape.type == ShapeType::Sphere;
+        const bool otherIsSphere = spec.objects[t].info.shape.type == ShapeType::Sphere;
+        if (otherIsSphere && !mineIsSphere) continue;
+        if (mineIsSphere == otherIsSphere && sphere.object > target) continue;
+      }
+      double mass = sphereMass[s];
+      if (!spec.objects[t].info.fixed) {
+        // A point on a free rigid body moves as if it had at least a fifth of the body's mass.
+        const double other = spec.objects[t].mass / 5;
+        mass = std::isinf(mass) ? other : mass * other / (mass + other);
+      }
+      if (std::isinf(mass)) continue;
+      ContactPair pair;
+      pair.sphere = static_cast<int>(s);
+      pair.shape = target;
+      pair.stiffness = spec.contact.stiffnessScale * mass * omega * omega;
+      pair.damping = 2 * kContactDampingRatio * std::sqrt(pair.stiffness * mass);
+      pair.frictionDamping = 0.5 * mass / step;
+      contact.pairs.push_back(pair);
+    }
+  }
+}
+
+void SimWorld::Impl::makeIntegrator(const SimTK::State& state) {
+  if (spec.simulation.integrator == IntegratorType::SemiExplicitEuler) {
+    integrator = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system, step);
+  } else {
+    auto rk = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+    rk->setAccuracy(spec.simulation.accuracy);
+    rk->setMaximumStepSize(step);
+    integrator = std::move(rk);
+  }
+  integrator->initialize(state);
+}
+
+void SimWorld::Impl::build() {
+  step = spec.simulation.step;
+  gravity =
+      std::make_unique<SimTK::Force::Gravity>(forces, matter, SimTK::Vec3(0, 0, spec.gravity));
+  if (spec.robot) buildRobot(*spec.robot);
+  buildObjects();
+  Eigen::VectorXd q0;
+  if (spec.robot) {
+    q0 = initialConfiguration(*spec.robot);
+    driver.qRef = q0;
+    setUpDriver(*spec.robot);
+  }
+  SimTK::Force::Custom(forces, new ContactForce(matter, contact));
+  SimTK::State state = system.realizeTopology();
+  if (spec.robot) setConfiguration(state, robot, q0);
+  for (std::size_t i = 0; i < spec.objects.size(); ++i)
+    if (!spec.objects[i].info.fixed)
+      objectBodies[i].setQToFitTransform(state, toSimbody(spec.objects[i].info.pose));
+  system.realize(state, SimTK::Stage::Position);
+  if (spec.robot) {
+    tuneStops(matter, state, robot, step);
+    const Eigen::VectorXd inertia = effectiveInertias(matter, state, robot);
+    for (int i = 0; i < model->dof(); ++i) {
+      const double cap = kMaxDampingTimesStepPerInertia * inertia[i] / step;
+      if (driver.damping[i] > cap) {
+        warnings.push_back(spec.robot->urdfPath + ": damping of joint '" + model->jointNames()[i] +
+                           "' reduced to " + std::to_string(cap) + " to stay stable at the step");
+        driver.damping[i] = cap;
+      }
+    }
+  }
+  system.realize(state, SimTK::Stage::Position);
+  setUpContactPairs(state);
+  makeIntegrator(state);
+  updateSnapshot();
+}
+
+void SimWorld::Impl::updateSnapshot() {
+  const SimTK::State& state = integrator->getState();
+  Snapshot next;
+  next.time = static_cast<double>(steps) * step;
+  if (spec.robot) {
+    next.robot.time = next.time;
+    next.robot.q = configuration(state, robot);
+    next.robot.qdot = velocities(state, robot);
+    next.robot.tau = driver.applied;
+  }
+  next.objects.reserve(spec.objects.size());
+  {
+    std::lock_guard<std::mutex> lock(contact.poseMutex);
+    for (std::size_t i = 0; i < spec.objects.size(); ++i) {
+      const SimTK::Transform pose = spec.objects[i].info.fixed
+                                        ? contact.shapes[i].pose
+                                        : objectBodies[i].getBodyTransform(state);
+      next.objects.push_back(objectAt(spec.objects[i].info, pose));
+    }
+  }
+  next.contacts = contact.touching;
+  std::lock_guard<std::mutex> lock(snapshotMutex);
+  snapshot = std::move(next);
+}
+
+void SimWorld::Impl::stepOnce() {
+  const double target = static_cast<double>(steps + 1) * step;
+  while (integrator->getTime() < target - 1e-12) integrator->stepTo(target);
+  ++steps;
+}
+
+// ---- SimRobot ----
+
+int SimRobot::dof() const {
+  return world_.model->dof();
+}
+const relact::KinematicModel& SimRobot::model() const {
+  return *world_.model;
+}
+
+relact::RobotState SimRobot::state() const {
+  std::lock_guard<std::mutex> lock(world_.snapshotMutex);
+  return world_.snapshot.robot;
+}
+
+void SimRobot::setReference(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+  const int n = dof();
+  if (q.size() != n || (qdot.size() != 0 && qdot.size() != n))
+    throw std::invalid_argument("Robot::setReference: expected q (and qdot, if given) of size " +
+                                std::to_string(n) + ", got " + std::to_string(q.size()) + " and " +
+                                std::to_string(qdot.size()));
+  if (!q.allFinite() || !qdot.allFinite())
+    throw std::invalid_argument("Robot::setReference: reference is not finite");
+  std::lock_guard<std::mutex> lock(world_.driver.mutex);
+  world_.driver.qRef = q;
+  if (qdot.size() == 0) {
+    world_.driver.qdotRef.setZero();
+  } else {
+    world_.driver.qdotRef = qdot;
+  }
+}
+
+std::pair<Eigen::VectorXd, Eigen::VectorXd> SimRobot::reference() const {
+  std::lock_guard<std::mutex> lock(world_.driver.mutex);
+  return {world_.driver.qRef, world_.driver.qdotRef};
+}
+
+// ---- SimWorld ----
+
+SimWorld::SimWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SimWorld::~SimWorld() = default;
+
+std::unique_ptr<SimWorld> SimWorld::create(const WorldSpec& spec) {
+  auto impl = std::make_unique<Impl>();
+  impl->spec = spec;
+  impl->build();
+  return std::unique_ptr<SimWorld>(new SimWorld(std::move(impl)));
+}
+
+void SimWorld::advanceTo(double t) {
+  std::lock_guard<std::mutex> lock(impl_->stepMutex);
+  while (static_cast<double>(impl_->steps + 1) * impl_->step <= t + 1e-9 * impl_->step) {
+    impl_->stepOnce();
+    impl_->updateSnapshot();
+  }
+}
+
+void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
+  std::lock_guard<std::mutex> lock(impl_->stepMutex);
+  const std::vector<ObjectSpec>& objects = impl_->spec.objects;
+  std::size_t i = 0;
+  while (i < objects.size() && objects[i].info.name != name) ++i;
+  if (i == objects.size()) {
+    std::string known;
+    for (const ObjectSpec& o : objects) known += (known.empty() ? "" : ", ") + o.info.name;
+    throw std::invalid_argument("SimWorld::moveObject: no object named '" + name +
+                                "' in the world (objects: " + (known.empty() ? "none" : known) +
+                                ")");
+  }
+  SimTK::State state = impl_->integrator->getState();
+  if (objects[i].info.fixed) {
+    std::lock_guard<std::mutex> poseLock(impl_->contact.poseMutex);
+    impl_->contact.shapes[i].pose.updP() = toSimbody(pos);
+  } else {
+    // Read from the integrator's own state: a copied State's cache is not trusted by Simbody.
+    SimTK::Transform pose = impl_->objectBodies[i].getBodyTransform(impl_->integrator->getState());
+    pose.updP() = toSimbody(pos);
+    impl_->objectBodies[i].setQToFitTransform(state, pose);
+    impl_->objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+  }
+  // Forces were computed for the old pose; the integrator must start over from the new one.
+  state.invalidateAll(SimTK::Stage::Position);
+  impl_->integrator->initialize(state);
+  impl_->updateSnapshot();
+}
+
+std::vector<std::string> SimWorld::warnings() const {
+  return impl_->warnings;
+}
+double SimWorld::stepSize() const {
+  return impl_->step;
+}
+
+relact::Robot* SimWorld::robot() {
+  return impl_->spec.robot ? &impl_->robotView : nullptr;
+}
+
+double SimWorld::time() const {
+  std::lock_guard<std::mutex> lock(impl_->snapshotMutex);
+  return impl_->snapshot.time;
+}
+
+std::vector<relact::ObjectInfo> SimWorld::objects() const {
+  std::lock_guard<std::mutex> lock(impl_->snapshotMutex);
+  return impl_->snapshot.objects;
+}
+
+std::optional<relact::ObjectInfo> SimWorld::object(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(impl_->snapshotMutex);
+  for (const relact::ObjectInfo& o : impl_->snapshot.objects)
+    if (o.name == name) return o;
+  return std::nullopt;
+}
+
+std::vector<relact::ContactInfo> SimWorld::contacts() const {
+  std::lock_guard<std::mutex> lock(impl_->snapshotMutex);
+  return impl_->snapshot.contacts;
+}
+
+}  // namespace relact::internal

@@ -1,0 +1,58 @@
+#pragma once
+// URDF (urdfdom) -> an Eigen-only robot description: the kinematic tree, masses, inertias and
+// collision geometry. Both the planners' relact::KinematicModel and the Simbody simulation are
+// built from this one description, so they cannot disagree.
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "relact/KinematicModel.h"
+#include "relact/Shapes.h"
+#include "world/WorldSpec.h"
+
+namespace relact::internal {
+
+/// One collision primitive of a link, in link coordinates.
+struct LinkGeometry {
+  relact::Shape shape;  ///< Box, Sphere, Cylinder (URDF) or Capsule (approximated mesh)
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+struct LinkDescription {
+  std::string name;
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, link axes
+  std::vector<LinkGeometry> geometry;
+};
+
+/// Links ordered parent before child (link 0 is the root); joints[i] has childLink i + 1.
+struct RobotDescription {
+  std::string file;
+  std::vector<LinkDescription> links;
+  std::vector<relact::KinematicJoint> joints;
+  std::vector<double> damping;  ///< per joint, URDF <dynamics damping>, N m s/rad or N s/m
+  std::vector<relact::CollisionBody> collision;  ///< spheres and capsules, from `geometry`
+  std::vector<std::string> warnings;
+};
+
+/// Parses and checks a URDF. Throws InputError naming the file (and urdfdom's complaint).
+/// Missing or unreadable meshes become capsules between joint origins, with a warning.
+/// Massless moving links get a tiny inertia, with a warning.
+RobotDescription loadRobotDescription(const std::string& urdfPath);
+
+/// The planners' kinematic model of a description, with the scenario's frame aliases.
+/// Throws InputError for an alias on an unknown link.
+std::shared_ptr<const relact::KinematicModel> buildKinematicModel(
+    const RobotDescription& robot, const std::vector<FrameAlias>& frames,
+    const Eigen::Isometry3d& basePose = Eigen::Isometry3d::Identity());
+
+/// loadRobotDescription + buildKinematicModel.
+std::shared_ptr<const relact::KinematicModel> loadKinematicModel(
+    const std::string& urdfPath, const std::vector<FrameAlias>& frames);
+
+/// Bounding sphere/capsule of one collision primitive (what KinematicModel::collisionBodies holds).
+relact::CollisionBody boundingCollisionBody(int link, const LinkGeometry& geometry);
+
+}  // namespace relact::internal

@@ -1,0 +1,173 @@
+// The planners' KinematicModel (pure Eigen) against Simbody's own kinematics of the same URDF:
+// link poses and station Jacobians to 1e-9 on random configurations, and the Jacobian against
+// finite differences of the model's own forward kinematics.
+#include <doctest/doctest.h>
+
+#include <random>
+
+#include "WorldTestUtil.h"
+#include "world/SimbodyRobot.h"
+#include "world/UrdfRobot.h"
+
+using namespace relact;
+using namespace relact::internal;
+
+namespace {
+
+struct SimbodyReference {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimbodyRobot robot;
+  SimTK::State state;
+
+  SimbodyReference(const RobotDescription& description, const Eigen::Isometry3d& base) {
+    robot = addRobotToSimbody(matter, forces, description, base);
+    state = system.realizeTopology();
+  }
+  void setQ(const Eigen::VectorXd& q) {
+    setConfiguration(state, robot, q);
+    system.realize(state, SimTK::Stage::Position);
+  }
+  Eigen::MatrixXd stationJacobian(int link, const Eigen::Vector3d& station) const {
+    SimTK::Matrix J;
+    matter.calcStationJacobian(state, robot.links[link].getMobilizedBodyIndex(), toSimbody(station),
+                               J);
+    Eigen::MatrixXd out(3, robot.coordinates.size());
+    for (std::size_t i = 0; i < robot.coordinates.size(); ++i) {
+      const int u = robot.coordinates[i].getFirstUIndex(state);
+      for (int r = 0; r < 3; ++r) out(r, static_cast<Eigen::Index>(i)) = J(r, u);
+    }
+    return out;
+  }
+};
+
+Eigen::VectorXd randomConfiguration(const KinematicModel& model, std::mt19937& rng) {
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    const double lo = std::isfinite(model.lowerLimits()[i]) ? model.lowerLimits()[i] : -3.14;
+    const double hi = std::isfinite(model.upperLimits()[i]) ? model.upperLimits()[i] : 3.14;
+    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+void compareWithSimbody(const std::string& urdf, const Eigen::Isometry3d& base) {
+  const RobotDescription description = loadRobotDescription(urdf);
+  const auto model = buildKinematicModel(description, {}, base);
+  SimbodyReference reference(description, base);
+  KinematicData data = model->createData();
+  std::mt19937 rng(42);
+  const Eigen::Vector3d station(0.03, -0.02, 0.05);
+  double worstPose = 0, worstJacobian = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(*model, rng);
+    model->forwardKinematics(q, data);
+    reference.setQ(q);
+    for (int l = 0; l < static_cast<int>(model->linkNames().size()); ++l) {
+      const Eigen::Isometry3d simbody =
+          fromSimbody(reference.robot.links[l].getBodyTransform(reference.state));
+      worstPose =
+          std::max(worstPose, (simbody.matrix() - data.linkPose[l].matrix()).cwiseAbs().maxCoeff());
+      Eigen::MatrixXd J(3, model->dof());
+      model->pointJacobian(data, l, station, J);
+      worstJacobian = std::max(worstJacobian,
+                               (J - reference.stationJacobian(l, station)).cwiseAbs().maxCoeff());
+    }
+  }
+  CAPTURE(urdf);
+  CHECK(worstPose < 1e-9);
+  CHECK(worstJacobian < 1e-9);
+}
+
+/// Central differences of the model's forward kinematics: the analytic Jacobian of a frame on
+/// the last link, to 1e-6 (the truncation error of a 1e-6 step is ~1e-12 rad^-2 * h^2).
+void compareWithFiniteDifferences(const std::string& urdf) {
+  const RobotDescription description = loadRobotDescription(urdf);
+  FrameAlias tool;
+  tool.name = "tool";
+  tool.link = description.links.back().name;
+  tool.pos = Eigen::Vector3d(0.01, 0.02, 0.1);
+  const auto model = buildKinematicModel(description, {tool});
+  const int frame = model->frameId("tool");
+  REQUIRE(frame >= 0);
+  KinematicData data = model->createData();
+  std::mt19937 rng(7);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(*model, rng);
+    model->forwardKinematics(q, data);
+    Eigen::MatrixXd J(3, model->dof());
+    model->framePositionJacobian(data, frame, J);
+    Eigen::MatrixXd numeric(3, model->dof());
+    for (int i = 0; i < model->dof(); ++i) {
+      Eigen::VectorXd plus = q, minus = q;
+      plus[i] += h;
+      minus[i] -= h;
+      model->forwardKinematics(plus, data);
+      const Eigen::Vector3d up = model->framePose(data, frame).translation();
+      model->forwardKinematics(minus, data);
+      const Eigen::Vector3d down = model->framePose(data, frame).translation();
+      numeric.col(i) = (up - down) / (2 * h);
+    }
+    CAPTURE(urdf);
+    CHECK((J - numeric).cwiseAbs().maxCoeff() < 1e-6);
+  }
+}
+
+Eigen::Isometry3d someBase() {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() << 0.3, -0.2, 0.1;
+  base.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  return base;
+}
+
+}  // namespace
+
+TEST_SUITE("world.kinematics") {
+  TEST_CASE("arm7: KinematicModel matches Simbody's body transforms and station Jacobians") {
+    compareWithSimbody(relact::test::robotPath("arm7.urdf"), Eigen::Isometry3d::Identity());
+    compareWithSimbody(relact::test::robotPath("arm7.urdf"), someBase());
+  }
+
+  TEST_CASE("planar2: KinematicModel matches Simbody (with a fixed joint)") {
+    compareWithSimbody(relact::test::robotPath("planar2.urdf"), someBase());
+  }
+
+  TEST_CASE("iiwa (third-party URDF): KinematicModel matches Simbody" *
+            doctest::skip(!relact::test::haveIiwa())) {
+    compareWithSimbody(relact::test::iiwaPath(), Eigen::Isometry3d::Identity());
+  }
+
+  TEST_CASE("Jacobians match finite differences") {
+    compareWithFiniteDifferences(relact::test::robotPath("arm7.urdf"));
+    compareWithFiniteDifferences(relact::test::robotPath("planar2.urdf"));
+    if (relact::test::haveIiwa()) compareWithFiniteDifferences(relact::test::iiwaPath());
+  }
+
+  TEST_CASE("prismatic and continuous joints match Simbody") {
+    const relact::test::TempFile urdf("mixed.urdf", R"(<?xml version="1.0"?>
+<robot name="mixed">
+  <link name="base"/>
+  <joint name="slide" type="prismatic">
+    <parent link="base"/><child link="carriage"/>
+    <origin xyz="0.1 0 0.2" rpy="0.3 0 0"/><axis xyz="1 1 0"/>
+    <limit lower="-0.5" upper="0.5" effort="100" velocity="1"/>
+  </joint>
+  <link name="carriage">
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+  <joint name="spin" type="continuous">
+    <parent link="carriage"/><child link="wheel"/>
+    <origin xyz="0 0.1 0" rpy="0 0.5 1.0"/><axis xyz="0 0.6 0.8"/>
+  </joint>
+  <link name="wheel">
+    <inertial><origin xyz="0.05 0 0"/><mass value="0.5"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+    <collision><geometry><sphere radius="0.05"/></geometry></collision>
+  </link>
+</robot>
+)");
+    compareWithSimbody(urdf.path(), someBase());
+    compareWithFiniteDifferences(urdf.path());
+  }
+}
