@@ -24,7 +24,9 @@ struct Activity {
   Activity() = default;
   Activity(const Activity&) = delete;
   Activity& operator=(const Activity&) = delete;
-  virtual ~Activity() = default;
+  /// noexcept(false) so that an error in a destructor reaches the kernel's exception barrier
+  /// (as an error log line) instead of terminating the process.
+  virtual ~Activity() noexcept(false) {}
 
   /// Called once after the fact, symbols and params are attached.
   virtual void configure() {}

@@ -50,6 +50,8 @@ class ActivityInstance {
   virtual Outcome interrupt(int signum) noexcept = 0;
   /// Asks a worker to stop and waits up to timeout s; false when it is still running.
   virtual bool stopWorker(double timeoutSeconds) noexcept = 0;
+  /// True while a ThreadedActivity's open() is still running.
+  virtual bool workerRunning() const noexcept = 0;
   /// Runs the activity's destructor (inside the barrier) and frees this handle.
   virtual Outcome destroy() noexcept = 0;
 };
@@ -98,6 +100,12 @@ class ActivityInstanceImpl final : public ActivityInstance {
     }
     (void)timeoutSeconds;
     return true;
+  }
+  bool workerRunning() const noexcept override {
+    if constexpr (std::is_base_of_v<ThreadedActivity, T>) {
+      return a_->workerStarted() && !a_->workerFinished();
+    }
+    return false;
   }
   Outcome destroy() noexcept override {
     Outcome o = guarded([&] { delete a_; });

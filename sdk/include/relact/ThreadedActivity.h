@@ -19,6 +19,7 @@ struct ThreadedActivity : ActivityS {
   bool stopRequested() const { return stop_.load(std::memory_order_acquire); }
   void requestStop() { stop_.store(true, std::memory_order_release); }
   bool workerFinished() const { return finished_.load(std::memory_order_acquire); }
+  bool workerStarted() const { return started_.load(std::memory_order_acquire); }
 
   /// Interrupt: ask the worker to stop and report ABORT.
   void interruptHandler(int signum) override {
@@ -26,7 +27,7 @@ struct ThreadedActivity : ActivityS {
     ActivityS::interruptHandler(signum);
   }
 
-  ~ThreadedActivity() override {
+  ~ThreadedActivity() noexcept(false) override {
     // Normally joined by the kernel before destruction; never leave a joinable thread behind.
     requestStop();
     if (worker_.joinable()) worker_.join();
@@ -38,6 +39,7 @@ struct ThreadedActivity : ActivityS {
 
   template <class Barrier>
   void startWorker(Barrier barrier) {
+    started_.store(true, std::memory_order_release);
     worker_ = std::thread([this, barrier] {
       barrier([this] { open(); });
       {
@@ -60,6 +62,7 @@ struct ThreadedActivity : ActivityS {
   }
 
   std::atomic<bool> stop_{false};
+  std::atomic<bool> started_{false};
   std::atomic<bool> finished_{false};
   std::thread worker_;
   std::mutex doneMutex_;

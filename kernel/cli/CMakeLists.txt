@@ -1,0 +1,3 @@
+add_executable(relact main.cpp Commands.cpp CommandLine.cpp)
+target_link_libraries(relact PRIVATE relact::kernel)
+install(TARGETS relact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

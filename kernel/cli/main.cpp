@@ -1,0 +1,41 @@
+// The relact command: a thin front on the kernel library.
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "cli/CommandLine.h"
+
+namespace {
+
+const char* kUsage =
+    "usage:\n"
+    "  relact run SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
+    "                           [--final-state FILE] [--plugin-path DIR]... [--out DIR] [--quiet]\n"
+    "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
+    "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
+    "exit codes: 0 goal reached (or nothing left to do); 1 a fail fact or timeout;\n"
+    "            2 invalid input; 130 interrupted\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace relact::internal;
+  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0)) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  try {
+    CommandLine cl = parseCommandLine(
+        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out"},
+        {"quiet"});
+    if (cl.command == "run") return runCommand(cl);
+    if (cl.command == "check") return checkCommand(cl);
+    if (cl.command == "plugins") return pluginsCommand(cl);
+    throw UsageError("unknown command '" + cl.command + "'");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "relact: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
+}

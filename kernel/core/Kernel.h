@@ -1,0 +1,138 @@
+#pragma once
+// The relact kernel: relational state, rules, plugin loader, world and the activity spinner.
+// A library (relact::kernel) that the command, the tests and the SDK test harness all use.
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/ActivityHost.h"
+#include "core/Logger.h"
+#include "core/PluginLoader.h"
+#include "core/Scenario.h"
+#include "core/SharedState.h"
+#include "core/TickStatistics.h"
+
+namespace relact::internal {
+
+class SimWorld;
+
+struct KernelOptions {
+  /// Extra plugin folders, loaded after the bundled folder (their types come on top).
+  std::vector<std::string> pluginFolders;
+  /// Single plugin files to load after the folders.
+  std::vector<std::string> pluginFiles;
+  bool loadBundledPlugins = true;
+  std::string outputDir = ".";
+  /// Where plugin files are copied before loading; default: a fresh folder under /tmp.
+  std::string cacheDir;
+  /// How long a worker may take to stop when its activity is removed, in wall seconds.
+  double workerStopTimeout = 2.0;
+  std::FILE* logStream = stderr;
+};
+
+struct FactEvent {
+  double time;
+  ChangeOp op;
+  std::string fact;
+};
+using FactListener = std::function<void(const FactEvent&)>;
+
+enum class RunOutcome { Goal, Fail, Timeout, Quiescent, Interrupted };
+
+struct RunResult {
+  RunOutcome outcome = RunOutcome::Timeout;
+  std::string reason;
+  double time = 0.0;
+};
+
+class Kernel {
+ public:
+  explicit Kernel(KernelOptions options = {});
+  ~Kernel();
+  Kernel(const Kernel&) = delete;
+  Kernel& operator=(const Kernel&) = delete;
+
+  /// Builds the world, loads plugins of the scenario's folders, rules, facts and events.
+  /// Throws InputError for a bad world description.
+  void load(const Scenario& scenario);
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<PluginError>& pluginRefusals() const { return refusals_; }
+  PluginLoader& plugins() { return loader_; }
+  Logger& logger() { return logger_; }
+  World* world();
+
+  void addListener(FactListener listener) { listeners_.push_back(std::move(listener)); }
+
+  /// Adds a fact (or removes it with a trailing '!'), as a shell or script does; takes effect
+  /// at the next tick. Throws InputError on a malformed fact. Safe from any thread.
+  void addFact(const std::string& text);
+  bool isTrue(const std::string& text) const;
+  std::vector<std::string> query(const std::string& pattern) const;
+  std::vector<std::string> facts() const { return state_.sortedFacts(); }
+
+  /// One scheduler tick: time advances, the world steps, activities step, facts settle.
+  void tick();
+  /// Ticks until the goal or a fail fact appears, the timeout passes, nothing is left to do
+  /// (no goal, no activity, no pending event), or a second interrupt comes within 2 s.
+  RunResult run(double timeout);
+  /// What SIGINT does: calls interruptHandler(signum) of every live activity. Async-signal-safe:
+  /// only counts the request; the kernel thread handles it at the next tick.
+  void requestInterrupt() { interruptRequests_.fetch_add(1); }
+  /// Destroys every activity (destructors run), in reverse order of start.
+  void shutdown();
+
+  double time() const { return time_.load(); }
+  double dt() const { return 1.0 / scenario_.kernel.rateHz; }
+  std::uint64_t ticks() const { return tickCount_; }
+  const TickStatistics& tickStatistics() const { return stats_; }
+  std::size_t liveActivities() const { return hosts_.size(); }
+
+ private:
+  void advanceClock();
+  void fireScriptedEvents();
+  void stepActivities();
+  void settle();
+  void publish(const StateChange& change);
+  void react(const StateChange& change);
+  void startActivity(const Fact& fact);
+  void stopActivity(const std::string& key);
+  void handleInterrupts();
+  void waitForWorkersInLockstep();
+  void retryZombies();
+  bool matchesAny(const Fact& fact, const std::vector<Fact>& patterns) const;
+  KernelServices services();
+
+  KernelOptions options_;
+  Scenario scenario_;
+  Logger logger_;
+  SharedState state_;
+  std::unique_ptr<ForwardChainer> chainer_;
+  PluginLoader loader_;
+  std::vector<PluginError> refusals_;
+  std::unique_ptr<World> world_;
+  SimWorld* simulation_ = nullptr;  ///< world_, as the kernel steps it
+  std::map<std::string, std::unique_ptr<ActivityHost>> hosts_;
+  std::vector<std::string> startOrder_;
+  std::vector<std::unique_ptr<ActivityHost>> zombies_;
+  std::vector<FactListener> listeners_;
+  std::vector<bool> eventFired_;
+  std::vector<double> eventArmedAt_;
+  std::atomic<double> time_{0.0};
+  std::uint64_t tickCount_ = 0;
+  TickStatistics stats_;
+  std::atomic<int> interruptRequests_{0};
+  double lastInterruptWall_ = -1e9;
+  double wallStart_ = 0.0;
+  bool quitRequested_ = false;
+  bool goalSeen_ = false;
+  std::string failSeen_;
+  bool changedThisTick_ = false;
+  bool chainErrorReported_ = false;
+};
+
+const char* toString(RunOutcome outcome);
+
+}  // namespace relact::internal

@@ -1,0 +1,31 @@
+#include "core/Logger.h"
+
+namespace relact::internal {
+
+namespace {
+const char* levelName(LogLevel level) {
+  switch (level) {
+    case LogLevel::Debug: return "debug";
+    case LogLevel::Info: return "info";
+    case LogLevel::Warning: return "warning";
+    case LogLevel::Error: return "error";
+  }
+  return "?";
+}
+}  // namespace
+
+void Logger::log(LogLevel level, const std::string& who, const std::string& message) {
+  if (level < minimum_ || (!out_ && !sink_)) return;
+  double t = time_ ? time_() : 0.0;
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "[%9.3f] %-7s ", t, levelName(level));
+  std::string line = stamp + who + ": " + message;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (sink_) sink_(line);
+  if (out_) {
+    std::fprintf(out_, "%s\n", line.c_str());
+    std::fflush(out_);
+  }
+}
+
+}  // namespace relact::internal

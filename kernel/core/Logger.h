@@ -1,0 +1,35 @@
+#pragma once
+// The kernel's log: one line per message, stamped with kernel time, safe from any thread.
+#include <cstdio>
+#include <functional>
+#include <mutex>
+#include <string>
+
+#include "relact/ActivityContext.h"
+
+namespace relact::internal {
+
+class Logger {
+ public:
+  using TimeSource = std::function<double()>;
+  explicit Logger(TimeSource time) : time_(std::move(time)) {}
+
+  using Sink = std::function<void(const std::string& line)>;
+  void setStream(std::FILE* out) { out_ = out; }
+  /// Also hands every line to sink (tests, the shell).
+  void setSink(Sink sink) { sink_ = std::move(sink); }
+  void setMinimumLevel(LogLevel level) { minimum_ = level; }
+  void log(LogLevel level, const std::string& who, const std::string& message);
+  void info(const std::string& who, const std::string& m) { log(LogLevel::Info, who, m); }
+  void warning(const std::string& who, const std::string& m) { log(LogLevel::Warning, who, m); }
+  void error(const std::string& who, const std::string& m) { log(LogLevel::Error, who, m); }
+
+ private:
+  TimeSource time_;
+  std::FILE* out_ = stderr;
+  Sink sink_;
+  LogLevel minimum_ = LogLevel::Info;
+  std::mutex mutex_;
+};
+
+}  // namespace relact::internal

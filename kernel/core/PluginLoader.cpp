@@ -1,0 +1,94 @@
+#include "core/PluginLoader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <unistd.h>
+
+namespace relact::internal {
+namespace fs = std::filesystem;
+
+PluginLoader::PluginLoader(std::string cacheDir) : cacheDir_(std::move(cacheDir)) {}
+
+std::vector<PluginError> PluginLoader::loadFolders(const std::vector<std::string>& folders) {
+  std::vector<PluginError> refused;
+  for (const std::string& folder : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) {
+      refused.emplace_back(folder, "plugin folder does not exist");
+      continue;
+    }
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+      if (entry.is_regular_file() && entry.path().extension() == ".so")
+        files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());  // a deterministic order of refusals
+    for (const std::string& file : files) {
+      try {
+        loadFile(file);
+      } catch (const PluginError& e) {
+        refused.push_back(e);
+      }
+    }
+  }
+  return refused;
+}
+
+void PluginLoader::loadFile(const std::string& file) {
+  auto library = std::make_shared<PluginLibrary>(file, cacheDir_);
+  std::set<std::string> seen;
+  for (const ActivityFactory* factory : library->factories()) {
+    std::string name = factory->typeName ? factory->typeName : "";
+    auto it = types_.find(name);
+    if (it != types_.end())
+      throw PluginError(file, "provides activity type '" + name + "', already loaded from " +
+                                  it->second.file);
+    if (!seen.insert(name).second)
+      throw PluginError(file, "registers activity type '" + name + "' twice");
+  }
+  for (const ActivityFactory* factory : library->factories())
+    types_[factory->typeName] = ActivityType{factory->typeName, file, factory, library};
+}
+
+std::vector<std::string> PluginLoader::reloadFile(const std::string& file) {
+  auto library = std::make_shared<PluginLibrary>(file, cacheDir_);
+  std::vector<std::string> names;
+  for (const ActivityFactory* factory : library->factories()) {
+    auto it = types_.find(factory->typeName);
+    if (it != types_.end() && it->second.file != file)
+      throw PluginError(file, "provides activity type '" + std::string(factory->typeName) +
+                                  "', already loaded from " + it->second.file);
+    names.push_back(factory->typeName);
+  }
+  for (auto it = types_.begin(); it != types_.end();)
+    it = it->second.file == file ? types_.erase(it) : std::next(it);
+  for (const ActivityFactory* factory : library->factories())
+    types_[factory->typeName] = ActivityType{factory->typeName, file, factory, library};
+  return names;
+}
+
+const ActivityType* PluginLoader::find(const std::string& name) const {
+  auto it = types_.find(name);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+std::vector<ActivityType> PluginLoader::types() const {
+  std::vector<ActivityType> out;
+  for (const auto& [name, type] : types_) out.push_back(type);
+  return out;
+}
+
+std::map<std::string, std::vector<std::string>> PluginLoader::files() const {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const auto& [name, type] : types_) out[type.file].push_back(name);
+  return out;
+}
+
+std::string bundledPluginFolder() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return (exe.parent_path().parent_path() / "lib" / "relact" / "plugins").string();
+}
+
+}  // namespace relact::internal

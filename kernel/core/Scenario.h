@@ -1,0 +1,56 @@
+#pragma once
+// A scenario file (SPEC §8), validated: unknown keys and wrong types are InputErrors.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "relational/Fact.h"
+#include "relational/RuleSet.h"
+
+namespace relact::internal {
+
+enum class ClockMode { Lockstep, Realtime };
+
+struct KernelSettings {
+  double rateHz = 100.0;
+  ClockMode clock = ClockMode::Lockstep;
+  double timeout = 30.0;  ///< kernel seconds; <= 0 means none
+  int maxChainIterations = 1000;
+  /// Lockstep: wall seconds to hold simulated time for a worker before treating it as a
+  /// background job.
+  double workerWait = 5.0;
+};
+
+/// A scripted change: at a time, or `after` seconds once `when` holds; moves an object, or adds
+/// or removes a fact.
+struct ScriptedEvent {
+  std::optional<double> at;
+  std::optional<Fact> when;
+  double after = 0.0;
+  std::string moveObject;
+  Eigen::Vector3d to = Eigen::Vector3d::Zero();
+  std::optional<Fact> fact;  ///< add (or remove when negated)
+  int line = 0;
+};
+
+struct Scenario {
+  std::string file;  ///< as given
+  std::string dir;   ///< folder of the file; relative paths start here
+  std::string name;
+  YAML::Node world;  ///< null when the scenario has no world
+  KernelSettings kernel;
+  std::vector<std::string> pluginPaths;  ///< resolved
+  std::vector<Fact> facts;
+  RuleSet rules;
+  std::vector<ScriptedEvent> events;
+  std::optional<Fact> goal;
+  std::vector<Fact> fail;
+};
+
+/// Reads and validates a scenario file. Throws InputError naming the file, line and column.
+Scenario loadScenario(const std::string& file);
+
+}  // namespace relact::internal

@@ -1,0 +1,58 @@
+#include "core/SharedState.h"
+
+#include <mutex>
+
+namespace relact::internal {
+
+bool isPattern(const std::vector<std::string>& tuple) {
+  for (const std::string& s : tuple)
+    if (s == "_" || (!s.empty() && s[0] == '?')) return true;
+  return false;
+}
+
+bool SharedState::apply(const Fact& fact) {
+  std::unique_lock<std::shared_mutex> lock(mutex_);
+  return state_.apply(fact);
+}
+
+bool SharedState::contains(const std::vector<std::string>& tuple) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return state_.contains(tuple);
+}
+
+bool SharedState::matches(const std::vector<std::string>& pattern) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  if (!isPattern(pattern)) return state_.contains(pattern);
+  return !state_.query(pattern).empty();
+}
+
+std::vector<std::string> SharedState::query(const std::vector<std::string>& pattern) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  std::vector<std::string> out;
+  for (const Fact* f : state_.query(pattern)) out.push_back(toString(*f));
+  return out;
+}
+
+std::vector<std::string> SharedState::sortedFacts() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  std::vector<std::string> out;
+  for (const Fact& f : state_.sortedFacts()) out.push_back(toString(f));
+  return out;
+}
+
+std::size_t SharedState::size() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return state_.size();
+}
+
+std::vector<StateChange> SharedState::takeChanges() {
+  std::unique_lock<std::shared_mutex> lock(mutex_);
+  return state_.takeChanges();
+}
+
+ChainResult SharedState::chain(ForwardChainer& chainer) {
+  std::unique_lock<std::shared_mutex> lock(mutex_);
+  return chainer.run(state_);
+}
+
+}  // namespace relact::internal

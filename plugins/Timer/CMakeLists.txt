@@ -1,0 +1,8 @@
+relact_add_activity(Timer SOURCES Timer.cpp)
+if(RELACT_BUILD_TESTS)
+  add_executable(Timer_tests tests/TimerTests.cpp)
+  target_link_libraries(Timer_tests PRIVATE relact::testing)
+  target_compile_definitions(Timer_tests PRIVATE TIMER_PLUGIN="$<TARGET_FILE:Timer>")
+  add_dependencies(Timer_tests Timer)
+  add_test(NAME plugin.Timer COMMAND Timer_tests)
+endif()

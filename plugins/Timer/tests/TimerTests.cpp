@@ -1,0 +1,46 @@
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+#include <relact/testing/Harness.h>
+
+using relact::testing::Harness;
+
+TEST_CASE("Timer converges after its duration, not before") {
+  Harness h("kernel: { rate_hz: 100 }\n", {TIMER_PLUGIN});
+  h.fact("(Timer){ duration=0.5 }");
+  h.tick();
+  CHECK(h.isTrue("(running Timer)"));
+  h.runFor(0.45);
+  CHECK_FALSE(h.isTrue("(conv Timer)"));
+  CHECK(h.runUntil("(conv Timer)", 1.0));
+  CHECK(h.time() == doctest::Approx(0.5).epsilon(0.03));
+  CHECK_FALSE(h.isTrue("(running Timer)"));
+}
+
+TEST_CASE("Removing the Timer's fact removes its state fact") {
+  Harness h("kernel: { rate_hz: 100 }\n", {TIMER_PLUGIN});
+  h.fact("(Timer){ duration=0.1 }");
+  REQUIRE(h.runUntil("(conv Timer)", 1.0));
+  h.fact("(Timer)!");
+  h.tick();
+  CHECK_FALSE(h.isTrue("(conv Timer)"));
+  CHECK(h.facts().empty());
+}
+
+TEST_CASE("A negative duration is an error fact with the message") {
+  Harness h("kernel: { rate_hz: 100 }\n", {TIMER_PLUGIN});
+  h.fact("(Timer){ duration=-1 }");
+  h.tick();
+  REQUIRE(h.isTrue("(error Timer)"));
+  auto facts = h.query("(error Timer)");
+  REQUIRE(facts.size() == 1);
+  CHECK(facts[0].find("duration must be a number >= 0") != std::string::npos);
+}
+
+TEST_CASE("Two timers with different arguments run side by side") {
+  Harness h("kernel: { rate_hz: 100 }\n", {TIMER_PLUGIN});
+  h.fact("(Timer short){ duration=0.2 }");
+  h.fact("(Timer long){ duration=0.6 }");
+  REQUIRE(h.runUntil("(conv Timer short)", 1.0));
+  CHECK(h.isTrue("(running Timer long)"));
+  CHECK(h.runUntil("(conv Timer long)", 1.0));
+}

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages relact needs (when missing), configures and builds a Release tree.
+# Usage: scripts/setup.sh [BUILD_DIR]   (default: build)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$here/build}"
+
+packages=(cmake g++ make pkg-config ccache
+  libeigen3-dev libsimbody-dev liburdfdom-dev libyaml-cpp-dev
+  libboost-dev libboost-filesystem-dev doctest-dev libbenchmark-dev
+  clips coinor-libipopt-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "relact setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${RELACT_CMAKE_ARGS:-}
+cmake --build "$build" -j"$(nproc)"

@@ -1,0 +1,115 @@
+#include "relact/testing/Harness.h"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "core/Kernel.h"
+
+namespace relact::testing {
+namespace fs = std::filesystem;
+using namespace relact::internal;
+
+namespace {
+std::string freshTempDir(const char* what) {
+  static std::atomic<int> counter{0};
+  fs::path dir = fs::temp_directory_path() / ("relact-" + std::string(what) + "-" +
+                                              std::to_string(getpid()) + "-" +
+                                              std::to_string(counter++));
+  fs::create_directories(dir);
+  return dir.string();
+}
+}  // namespace
+
+struct Harness::Impl {
+  std::string tempDir;
+  std::string outputDir;
+  std::unique_ptr<Kernel> kernel;
+  std::vector<std::string> timeline;
+  mutable std::mutex logMutex;
+  std::vector<std::string> log;
+};
+
+Harness::Harness(const std::string& scenarioYaml, std::vector<std::string> pluginFiles,
+                 HarnessOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->tempDir = freshTempDir("harness");
+  impl_->outputDir = options.outputDir.empty() ? impl_->tempDir : options.outputDir;
+  std::string base = options.baseDir.empty() ? impl_->tempDir : options.baseDir;
+  fs::path file = fs::path(base) / (".relact-harness-" + std::to_string(getpid()) + "-" +
+                                    fs::path(impl_->tempDir).filename().string() + ".yaml");
+  {
+    std::ofstream out(file);
+    out << scenarioYaml;
+  }
+  KernelOptions ko;
+  ko.pluginFiles = std::move(pluginFiles);
+  ko.loadBundledPlugins = options.loadBundledPlugins;
+  ko.outputDir = impl_->outputDir;
+  ko.logStream = options.verbose ? stderr : nullptr;
+  impl_->kernel = std::make_unique<Kernel>(ko);
+  impl_->kernel->logger().setSink([this](const std::string& line) {
+    std::lock_guard<std::mutex> lock(impl_->logMutex);
+    impl_->log.push_back(line);
+  });
+  impl_->kernel->addListener([this](const FactEvent& e) {
+    impl_->timeline.push_back((e.op == ChangeOp::Add ? "+ " : "- ") + e.fact);
+  });
+  try {
+    Scenario scenario = loadScenario(file.string());
+    fs::remove(file);
+    impl_->kernel->load(scenario);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(file, ignored);
+    throw;
+  }
+  if (!impl_->kernel->pluginRefusals().empty())
+    throw std::runtime_error(impl_->kernel->pluginRefusals().front().what());
+}
+
+Harness::~Harness() {
+  impl_->kernel.reset();
+  std::error_code ignored;
+  fs::remove_all(impl_->tempDir, ignored);
+}
+
+void Harness::fact(const std::string& text) { impl_->kernel->addFact(text); }
+bool Harness::isTrue(const std::string& text) const { return impl_->kernel->isTrue(text); }
+std::vector<std::string> Harness::query(const std::string& p) const {
+  return impl_->kernel->query(p);
+}
+std::vector<std::string> Harness::facts() const { return impl_->kernel->facts(); }
+
+void Harness::tick(int count) {
+  for (int i = 0; i < count; ++i) impl_->kernel->tick();
+}
+
+void Harness::runFor(double seconds) {
+  double end = time() + seconds;
+  while (time() < end - 1e-9) impl_->kernel->tick();
+}
+
+bool Harness::runUntil(const std::string& text, double timeoutSeconds) {
+  double end = time() + timeoutSeconds;
+  while (!isTrue(text)) {
+    if (time() >= end - 1e-9) return false;
+    impl_->kernel->tick();
+  }
+  return true;
+}
+
+void Harness::interrupt() { impl_->kernel->requestInterrupt(); }
+double Harness::time() const { return impl_->kernel->time(); }
+const std::vector<std::string>& Harness::timeline() const { return impl_->timeline; }
+std::vector<std::string> Harness::log() const {
+  std::lock_guard<std::mutex> lock(impl_->logMutex);
+  return impl_->log;
+}
+World* Harness::world() { return impl_->kernel->world(); }
+const std::string& Harness::outputDir() const { return impl_->outputDir; }
+
+}  // namespace relact::testing

@@ -1,0 +1,62 @@
+#pragma once
+// A real kernel for a plugin's own test suite: a scenario (YAML text), the plugin files under
+// test, and lockstep ticks driven by the test. Standard library and SDK types only.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "relact/World.h"
+
+namespace relact::testing {
+
+struct HarnessOptions {
+  /// Folder that relative paths in the scenario (and plugin parameters) start from.
+  std::string baseDir;
+  /// Folder that activities write outputs to; default: a fresh temporary folder.
+  std::string outputDir;
+  /// Also load the bundled plugins (Timer, KOMO, ...) of this build or installation.
+  bool loadBundledPlugins = false;
+  /// Print the kernel's log to stderr.
+  bool verbose = false;
+};
+
+class Harness {
+ public:
+  /// Loads the scenario text (SPEC §8) with the given plugin files. Throws std::runtime_error
+  /// with the kernel's message on invalid input or a refused plugin.
+  explicit Harness(const std::string& scenarioYaml, std::vector<std::string> pluginFiles = {},
+                   HarnessOptions options = {});
+  ~Harness();
+  Harness(const Harness&) = delete;
+  Harness& operator=(const Harness&) = delete;
+
+  /// Adds a fact, or removes it with a trailing '!'; takes effect at the next tick.
+  void fact(const std::string& text);
+  bool isTrue(const std::string& text) const;
+  std::vector<std::string> query(const std::string& pattern) const;
+  /// Every fact, printed and sorted.
+  std::vector<std::string> facts() const;
+
+  void tick(int count = 1);
+  /// Ticks for `seconds` of kernel time.
+  void runFor(double seconds);
+  /// Ticks until the fact holds; false after `timeoutSeconds` of kernel time.
+  bool runUntil(const std::string& text, double timeoutSeconds);
+  /// Sends what Ctrl+C sends: interruptHandler(2) of every live activity, at the next tick.
+  void interrupt();
+
+  double time() const;
+  /// "+ (conv Timer)" / "- (running Timer)" lines, in order, since the start.
+  const std::vector<std::string>& timeline() const;
+  /// The kernel's log lines (warnings, errors, activity messages), in order.
+  std::vector<std::string> log() const;
+  /// The simulated world, or nullptr when the scenario has none.
+  World* world();
+  const std::string& outputDir() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace relact::testing

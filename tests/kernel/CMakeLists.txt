@@ -1,0 +1,30 @@
+# Test plugins live outside the bundled plugin folder so that they load only when asked for.
+set(test_plugin_dir ${CMAKE_BINARY_DIR}/test-plugins)
+relact_add_activity(TestActivities SOURCES plugins/TestActivities.cpp
+  OUTPUT_DIRECTORY ${test_plugin_dir}/good NO_INSTALL)
+relact_add_activity(Duplicate SOURCES plugins/Duplicate.cpp
+  OUTPUT_DIRECTORY ${test_plugin_dir}/duplicate NO_INSTALL)
+relact_add_activity(NoFactory SOURCES plugins/NoFactory.cpp
+  OUTPUT_DIRECTORY ${test_plugin_dir}/nofactory NO_INSTALL)
+relact_add_activity(WrongAbi SOURCES plugins/WrongAbi.cpp
+  OUTPUT_DIRECTORY ${test_plugin_dir}/wrongabi NO_INSTALL)
+file(MAKE_DIRECTORY ${test_plugin_dir}/notaplugin)
+file(WRITE ${test_plugin_dir}/notaplugin/README.so "this is a text file, not a shared library\n")
+
+add_executable(kernel_tests
+  main.cpp
+  ActivityLifecycleTests.cpp
+  PluginLoaderTests.cpp
+  ScenarioTests.cpp
+  CommandTests.cpp
+  SdkHeaderTests.cpp
+  Subprocess.cpp)
+target_link_libraries(kernel_tests PRIVATE relact::kernel relact::testing doctest::doctest)
+target_compile_definitions(kernel_tests PRIVATE
+  TEST_PLUGIN_DIR="${test_plugin_dir}"
+  TEST_ACTIVITIES="${test_plugin_dir}/good/TestActivities.so"
+  RELACT_BINARY="$<TARGET_FILE:relact>"
+  SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(kernel_tests TestActivities Duplicate NoFactory WrongAbi relact)
+add_test(NAME kernel COMMAND kernel_tests)
