@@ -85,9 +85,10 @@ bool RelationalState::insert(IdSpan tuple, Fact&& fact) {
     if (old == fact) return false;
     // Same tuple, new parameters or value: an update. Matching looks at tuples only, so the
     // rule engine's journal does not see it (it is no new activation, SPEC §3 refraction).
+    snapshotPending(present);
     old.params = std::move(fact.params);
     old.value = fact.value;
-    record(ChangeOp::Add, old);
+    recordAdd(present);
     return true;
   }
   SlotId slot;
@@ -107,7 +108,7 @@ bool RelationalState::insert(IdSpan tuple, Fact&& fact) {
   link(slot);
   tuples_.insert(slot);
   if (journaling_) journal_.entries.push_back({ChangeOp::Add, slot, s.arity, s.seq});
-  record(ChangeOp::Add, s.fact);
+  recordAdd(slot);
   return true;
 }
 
@@ -152,7 +153,11 @@ bool RelationalState::removeTuple(IdSpan tuple) {
   }
   tuples_.erase(tupleOf(slot));
   unlink(slot);
-  if (recordChanges_) changes_.push_back({ChangeOp::Remove, std::move(s.fact)});
+  snapshotPending(slot);
+  if (recordChanges_) {
+    changes_.push_back({ChangeOp::Remove, slot, static_cast<std::uint32_t>(snapshots_.size())});
+    snapshots_.push_back(std::move(s.fact));
+  }
   s.fact = Fact{};
   s.data.reset();
   s.seq = 0;
@@ -171,8 +176,18 @@ bool RelationalState::apply(const Fact& fact) {
   return fact.negated ? remove(fact.symbols) : add(fact);
 }
 
-void RelationalState::record(ChangeOp op, const Fact& fact) {
-  if (recordChanges_) changes_.push_back({op, fact});
+void RelationalState::recordAdd(SlotId slot) {
+  if (!recordChanges_) return;
+  slots_[slot].pendingAdd = static_cast<std::uint32_t>(changes_.size());
+  changes_.push_back({ChangeOp::Add, slot, kNone});
+}
+
+void RelationalState::snapshotPending(SlotId slot) {
+  Slot& s = slots_[slot];
+  if (s.pendingAdd == kNone) return;
+  changes_[s.pendingAdd].snapshot = static_cast<std::uint32_t>(snapshots_.size());
+  snapshots_.push_back(s.fact);
+  s.pendingAdd = kNone;
 }
 
 bool RelationalState::contains(const std::vector<std::string>& tuple) const {
@@ -234,7 +249,17 @@ std::vector<Fact> RelationalState::sortedFacts() const {
 
 std::vector<StateChange> RelationalState::takeChanges() {
   std::vector<StateChange> out;
-  out.swap(changes_);
+  out.reserve(changes_.size());
+  for (const PendingChange& change : changes_) {
+    if (change.snapshot != kNone) {
+      out.push_back({change.op, std::move(snapshots_[change.snapshot])});
+    } else {
+      out.push_back({change.op, slots_[change.slot].fact});
+      slots_[change.slot].pendingAdd = kNone;
+    }
+  }
+  changes_.clear();
+  snapshots_.clear();
   return out;
 }
 

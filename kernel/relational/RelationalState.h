@@ -121,6 +121,16 @@ class RelationalState {
     std::unique_ptr<SymbolId[]> data;  // arity ids, then arity positions in their buckets
     std::uint64_t seq = 0;             // 0: a free slot
     std::uint32_t arity = 0;
+    std::uint32_t pendingAdd = kNone;  // its change event still to copy the fact from here
+  };
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  // A change event, materialised lazily: an Add copies the fact from its slot in takeChanges(),
+  // unless the fact changes first (then a snapshot is taken); a Remove keeps the removed fact.
+  // That keeps recording cheap while rules derive many facts in one go.
+  struct PendingChange {
+    ChangeOp op;
+    SlotId slot;
+    std::uint32_t snapshot;  // index in snapshots_, or kNone
   };
   struct BucketKey {
     SymbolId predicate;
@@ -140,7 +150,9 @@ class RelationalState {
   bool insert(IdSpan tuple, Fact&& fact);
   void link(SlotId slot);
   void unlink(SlotId slot);
-  void record(ChangeOp op, const Fact& fact);
+  void recordAdd(SlotId slot);
+  /// Takes the snapshot for a pending Add event of `slot` before its fact changes.
+  void snapshotPending(SlotId slot);
 
   struct SlotTuple {
     const std::deque<Slot>* slots;
@@ -156,7 +168,8 @@ class RelationalState {
   TupleTable<SlotTuple> tuples_;
   std::unordered_map<BucketKey, Bucket, BucketKeyHash> buckets_;
   std::unordered_map<std::uint32_t, std::vector<SymbolId>> predicatesByArity_;
-  std::vector<StateChange> changes_;
+  std::vector<PendingChange> changes_;
+  std::vector<Fact> snapshots_;
   bool recordChanges_ = true;
   bool journaling_ = false;
   Journal journal_;

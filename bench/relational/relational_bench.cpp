@@ -1,0 +1,302 @@
+// Benchmarks of the relational machine (issue 2):
+//  (a) transitive closure over a chain of N nodes, side by side with CLIPS in the same run;
+//  (b) one fact added and removed, with a chaining run after each, in a state of 100 000 facts
+//      where no rule matches.
+// Usage: relational_bench [--repeats R] [--sizes 100,200,500,1000] [--no-clips] [--clips PATH]
+// Pin it for stable numbers: taskset -c 0 relational_bench
+#include <malloc.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <new>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "relational/ForwardChainer.h"
+#include "relational/RuleParser.h"
+
+// ---- A counting allocator: live heap bytes of this process ---------------------------------
+
+namespace {
+std::atomic<long long> liveBytes{0};
+// Counting costs a malloc_usable_size per call: it is on only in the (untimed) memory passes,
+// which allocate and free everything they count.
+bool counting = false;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  void* p = std::malloc(size ? size : 1);
+  if (!p) throw std::bad_alloc();
+  if (counting)
+    liveBytes.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (!p) return;
+  if (counting)
+    liveBytes.fetch_sub(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  operator delete(p);
+}
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
+void operator delete[](void* p) noexcept {
+  operator delete(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  operator delete(p);
+}
+
+using namespace relact::internal;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from) {
+  return std::chrono::duration<double>(Clock::now() - from).count();
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+const char* kClosureRules = R"(
+Rule base { X, Y, { (edge X Y) } { (path X Y) } }
+Rule step { X, Y, Z, { (path X Y) (edge Y Z) } { (path X Z) } }
+)";
+
+std::string node(int i) {
+  return "n" + std::to_string(i);
+}
+
+struct Sample {
+  double seconds = 0;      // the first run in a fresh process (cold heap)
+  double warmSeconds = 0;  // a second run in the same process (heap already grown)
+  double facts = 0;        // facts in the state (or CLIPS's fact list) at the fixpoint
+  double derived = 0;      // facts derived by the rules
+  double bytesPerFact = 0;
+};
+
+/// Our chainer on the chain of n nodes: time of run() to the fixpoint, or (measureMemory) the
+/// heap per fact at the fixpoint, with the change events drained as the scheduler does.
+Sample closureOurs(int n, bool measureMemory) {
+  counting = measureMemory;
+  long long before = liveBytes.load();
+  Sample sample;
+  {
+    RelationalState state;
+    for (int i = 0; i < n; ++i) state.add(Fact{{"edge", node(i), node(i + 1)}, {}, {}, false});
+    ForwardChainer chainer(parseRuleText(kClosureRules, "closure.g"), 1 << 30);
+    state.takeChanges();
+    auto start = Clock::now();
+    ChainResult result = chainer.run(state);
+    // The scheduler drains the change events every tick; their copies are part of the cost.
+    std::size_t events = state.takeChanges().size();
+    sample.seconds = seconds(start);
+    sample.facts = static_cast<double>(state.size());
+    sample.derived = result.firings;
+    sample.bytesPerFact = static_cast<double>(liveBytes.load() - before) / sample.facts;
+    if (!result.fixpoint || events != std::size_t(result.firings) ||
+        state.size() != std::size_t(n) + std::size_t(n) * (n + 1) / 2) {
+      std::fprintf(stderr, "closure: wrong result for n=%d: %zu facts\n", n, state.size());
+      std::exit(1);
+    }
+  }
+  counting = false;
+  return sample;
+}
+
+/// closureOurs in a fresh process (this program with --single N), so that, like CLIPS, each
+/// sample starts from a cold heap.
+bool closureOursFresh(int n, Sample& sample) {
+  std::string command = "/proc/" + std::to_string(getpid()) + "/exe --single " + std::to_string(n);
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return false;
+  bool ok = std::fscanf(pipe, "TIME %lf WARM %lf FACTS %lf DERIVED %lf", &sample.seconds,
+                        &sample.warmSeconds, &sample.facts, &sample.derived) == 4;
+  return pclose(pipe) == 0 && ok;
+}
+
+/// CLIPS on the same rules and facts; times only (run), with CLIPS's own (time) and (mem-used).
+bool closureClips(const std::string& clips, int n, Sample& sample) {
+  char path[] = "/tmp/relact-bench-XXXXXX.clp";
+  int fd = mkstemps(path, 4);
+  if (fd < 0) return false;
+  close(fd);
+  {
+    std::ofstream out(path);
+    out << "(defglobal ?*t0* = 0.0 ?*m0* = 0)\n"
+           "(defrule base (edge ?x ?y) => (assert (path ?x ?y)))\n"
+           "(defrule step (path ?x ?y) (edge ?y ?z) => (assert (path ?x ?z)))\n"
+           "(deffacts chain\n";
+    for (int i = 0; i < n; ++i) out << " (edge " << node(i) << " " << node(i + 1) << ")\n";
+    out << ")\n(bind ?*m0* (mem-used))\n(reset)\n(bind ?*t0* (time))\n(run)\n"
+           "(printout t \"TIME \" (- (time) ?*t0*) crlf)\n"
+           "(printout t \"MEM \" (- (mem-used) ?*m0*) crlf)\n"
+           "(printout t \"FACTS \" (length$ (get-fact-list)) crlf)\n"
+           "(reset)\n(bind ?*t0* (time))\n(run)\n"
+           "(printout t \"WARM \" (- (time) ?*t0*) crlf)\n(exit)\n";
+  }
+  std::string command = clips + " -f2 " + path + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return false;
+  char line[512];
+  double mem = 0;
+  bool sawTime = false;
+  while (std::fgets(line, sizeof line, pipe)) {
+    std::istringstream in(line);
+    std::string key;
+    in >> key;
+    if (key == "TIME") sawTime = static_cast<bool>(in >> sample.seconds);
+    if (key == "MEM") in >> mem;
+    if (key == "FACTS") in >> sample.facts;
+    if (key == "WARM") in >> sample.warmSeconds;
+  }
+  pclose(pipe);
+  std::remove(path);
+  sample.derived = sample.facts - n;
+  sample.bytesPerFact = sample.facts > 0 ? mem / sample.facts : 0;
+  return sawTime && sample.facts > 0;
+}
+
+void benchClosure(const std::vector<int>& sizes, int repeats, const std::string& clips,
+                  bool useClips) {
+  std::printf(
+      "\n(a) transitive closure over a chain of N nodes: time of the run to the fixpoint"
+      " (median of %d, alternating, each a fresh process)\n",
+      repeats);
+  std::printf("cold: first run in a fresh process; warm: a second run in the same process\n");
+  std::printf("%6s %9s | %9s %9s %10s %7s | %9s %9s %10s %7s | %7s %7s %6s\n", "N", "facts",
+              "relact s", "warm s", "derived/s", "B/fact", "CLIPS s", "warm s", "derived/s",
+              "B/fact", "cold x", "warm x", "mem x");
+  for (int n : sizes) {
+    std::vector<double> ours, theirs, oursWarm, theirsWarm;
+    Sample lastOurs, lastClips;
+    bool clipsOk = useClips;
+    double bytesPerFact = closureOurs(n, true).bytesPerFact;
+    for (int r = 0; r < repeats; ++r) {
+      if (!closureOursFresh(n, lastOurs)) {
+        std::fprintf(stderr, "closure: the child run for n=%d failed\n", n);
+        std::exit(1);
+      }
+      lastOurs.bytesPerFact = bytesPerFact;
+      ours.push_back(lastOurs.seconds);
+      oursWarm.push_back(lastOurs.warmSeconds);
+      if (clipsOk && (clipsOk = closureClips(clips, n, lastClips))) {
+        theirs.push_back(lastClips.seconds);
+        theirsWarm.push_back(lastClips.warmSeconds);
+      }
+    }
+    double t = median(ours), tw = median(oursWarm);
+    std::printf("%6d %9.0f | %9.4f %9.4f %10.0f %7.0f |", n, lastOurs.facts, t, tw,
+                lastOurs.derived / t, lastOurs.bytesPerFact);
+    if (clipsOk) {
+      double c = median(theirs), cw = median(theirsWarm);
+      std::printf(" %9.4f %9.4f %10.0f %7.0f | %6.1fx %6.1fx %5.1fx\n", c, cw,
+                  lastClips.derived / c, lastClips.bytesPerFact, c / t, cw / tw,
+                  lastClips.bytesPerFact / lastOurs.bytesPerFact);
+    } else {
+      std::printf(" %9s %9s %10s %7s | %7s %7s %6s\n", "-", "-", "-", "-", "-", "-", "-");
+    }
+    std::fflush(stdout);
+  }
+}
+
+void benchOneFact(int stateSize, int operations, int repeats) {
+  std::printf(
+      "\n(b) one fact added and removed, each followed by a chaining run, in a state of %d"
+      " facts (rules loaded, none matches)\n",
+      stateSize);
+  RelationalState state;
+  for (int i = 0; i < stateSize; ++i)
+    state.add(
+        Fact{{"item", "i" + std::to_string(i), "kind" + std::to_string(i % 100)}, {}, {}, false});
+  RuleSet rules = parseRuleText(kClosureRules, "closure.g");
+  rules.append(loadRuleFile(std::string(RELACT_SOURCE_DIR) + "/configs/relational/blocks.g"));
+  ForwardChainer chainer(std::move(rules));
+  chainer.run(state);  // the first run matches the whole state once
+  state.takeChanges();
+  std::vector<double> addMedians, removeMedians;
+  for (int r = 0; r < repeats; ++r) {
+    std::vector<double> adds, removes;
+    for (int k = 0; k < operations; ++k) {
+      Fact probe{{"probe", "p" + std::to_string(k % 64)}, {}, {}, false};
+      auto start = Clock::now();
+      state.add(probe);
+      chainer.run(state);
+      adds.push_back(seconds(start));
+      start = Clock::now();
+      state.remove(probe.symbols);
+      chainer.run(state);
+      removes.push_back(seconds(start));
+      if (k % 256 == 0) state.takeChanges();
+    }
+    addMedians.push_back(median(adds));
+    removeMedians.push_back(median(removes));
+  }
+  std::printf("%-28s %10.3f us\n%-28s %10.3f us\n", "add + run (median)", median(addMedians) * 1e6,
+              "remove + run (median)", median(removeMedians) * 1e6);
+}
+
+std::vector<int> parseSizes(const std::string& text) {
+  std::vector<int> sizes;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) sizes.push_back(std::stoi(item));
+  return sizes;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes{100, 200, 500, 1000};
+  int repeats = 5;
+  std::string clips = "/usr/bin/clips";
+  bool useClips = true;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--repeats" && i + 1 < argc)
+      repeats = std::stoi(argv[++i]);
+    else if (arg == "--sizes" && i + 1 < argc)
+      sizes = parseSizes(argv[++i]);
+    else if (arg == "--clips" && i + 1 < argc)
+      clips = argv[++i];
+    else if (arg == "--no-clips")
+      useClips = false;
+    else if (arg == "--single" && i + 1 < argc) {  // one timed closure, for closureOursFresh
+      int n = std::stoi(argv[++i]);
+      Sample sample = closureOurs(n, false);
+      double warm = closureOurs(n, false).seconds;
+      std::printf("TIME %.9f WARM %.9f FACTS %.0f DERIVED %.0f\n", sample.seconds, warm,
+                  sample.facts, sample.derived);
+      return 0;
+    } else {
+      std::fprintf(stderr,
+                   "usage: %s [--repeats R] [--sizes 100,200,500,1000] [--no-clips] "
+                   "[--clips PATH]\n",
+                   argv[0]);
+      return 2;
+    }
+  }
+  if (useClips && access(clips.c_str(), X_OK) != 0) {
+    std::printf("CLIPS not found at %s: skipping the CLIPS columns (Debian package 'clips')\n",
+                clips.c_str());
+    useClips = false;
+  }
+  benchClosure(sizes, repeats, clips, useClips);
+  benchOneFact(100000, 20000, repeats);
+  return 0;
+}
