@@ -125,7 +125,11 @@ struct SimWorld::Impl {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   std::unique_ptr<SimTK::Force::Gravity> gravity;
+  /// RK-Merson only. Semi-explicit Euler is stepped by hand on `state` (see semiExplicitStep).
   std::unique_ptr<SimTK::Integrator> integrator;
+  SimTK::State state;
+  SimTK::Vector qdot;  ///< workspace of semiExplicitStep
+  bool hasFreeObjects = false;
   double step = 1e-3;
   long long steps = 0;  ///< time = steps * step, without round-off drift
 
@@ -145,6 +149,10 @@ struct SimWorld::Impl {
   void makeIntegrator(const SimTK::State& state);
   void updateSnapshot();
   void stepOnce();
+  void semiExplicitStep();
+  const SimTK::State& current() const { return integrator ? integrator->getState() : state; }
+  /// Replaces the simulation state (after a scripted move), discarding cached forces.
+  void restart(SimTK::State next);
 };
 
 void SimWorld::Impl::buildRobot(const RobotSpec& robotSpec) {
@@ -172,6 +180,7 @@ void SimWorld::Impl::buildObjects() {
       const SimTK::Body::Rigid body(SimTK::MassProperties(object.mass, SimTK::Vec3(0),
                                                           solidInertia(info.shape, object.mass)));
       objectBodies.push_back(SimTK::MobilizedBody::Free(matter.updGround(), body));
+      hasFreeObjects = true;
       shape.body = objectBodies.back().getMobilizedBodyIndex();
       for (const auto& [center, radius] : objectSpheres(info.shape))
         contact.spheres.push_back({shape.body, center, radius, info.name, static_cast<int>(i)});
@@ -270,16 +279,43 @@ void SimWorld::Impl::setUpContactPairs(const SimTK::State& state) {
   }
 }
 
-void SimWorld::Impl::makeIntegrator(const SimTK::State& state) {
+void SimWorld::Impl::makeIntegrator(const SimTK::State& initial) {
   if (spec.simulation.integrator == IntegratorType::SemiExplicitEuler) {
-    integrator = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system, step);
-  } else {
-    auto rk = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
-    rk->setAccuracy(spec.simulation.accuracy);
-    rk->setMaximumStepSize(step);
-    integrator = std::move(rk);
+    state = initial;
+    system.realize(state, SimTK::Stage::Acceleration);
+    return;
   }
-  integrator->initialize(state);
+  auto rk = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  rk->setAccuracy(spec.simulation.accuracy);
+  rk->setMaximumStepSize(step);
+  integrator = std::move(rk);
+  integrator->initialize(initial);
+}
+
+// The same update as SimTK::SemiExplicitEulerIntegrator (u += h udot(q, u); q += h N(q) u_new),
+// without its per-step bookkeeping (state copies, error vectors, event and report handling),
+// which costs two thirds of a 7-DOF step on this machine (docs/world.md). One force evaluation
+// per step: the driver samples the state once per step, like a real 1 kHz controller.
+void SimWorld::Impl::semiExplicitStep() {
+  system.realize(state, SimTK::Stage::Acceleration);
+  state.updU() += step * state.getUDot();
+  // qdot = N(q) u_new needs only the positions; realizing Velocity here would compute velocity
+  // kinematics that the next step recomputes for the new q anyway.
+  matter.multiplyByN(state, false, state.getU(), qdot);
+  state.updQ() += step * qdot;
+  if (hasFreeObjects) matter.normalizeQuaternions(state);
+  state.updTime() = static_cast<double>(steps + 1) * step;
+  system.realize(state, SimTK::Stage::Position);  // the snapshot reads body poses
+}
+
+void SimWorld::Impl::restart(SimTK::State next) {
+  next.invalidateAll(SimTK::Stage::Position);
+  if (integrator) {
+    integrator->initialize(next);
+  } else {
+    state = std::move(next);
+    system.realize(state, SimTK::Stage::Acceleration);
+  }
 }
 
 void SimWorld::Impl::build() {
@@ -295,15 +331,16 @@ void SimWorld::Impl::build() {
     setUpDriver(*spec.robot);
   }
   SimTK::Force::Custom(forces, new ContactForce(matter, contact));
-  SimTK::State state = system.realizeTopology();
-  if (spec.robot) setConfiguration(state, robot, q0);
+  SimTK::State initial = system.realizeTopology();
+  if (spec.robot) setConfiguration(initial, robot, q0);
   for (std::size_t i = 0; i < spec.objects.size(); ++i)
     if (!spec.objects[i].info.fixed)
-      objectBodies[i].setQToFitTransform(state, toSimbody(spec.objects[i].info.pose));
-  system.realize(state, SimTK::Stage::Position);
+      objectBodies[i].setQToFitTransform(initial, toSimbody(spec.objects[i].info.pose));
+  system.realize(initial, SimTK::Stage::Position);
   if (spec.robot) {
-    tuneStops(matter, state, robot, step);
-    const Eigen::VectorXd inertia = effectiveInertias(matter, state, robot);
+    tuneStops(matter, initial, robot, step);
+    system.realize(initial, SimTK::Stage::Position);  // new stop stiffness invalidated it
+    const Eigen::VectorXd inertia = effectiveInertias(matter, initial, robot);
     for (int i = 0; i < model->dof(); ++i) {
       const double cap = kMaxDampingTimesStepPerInertia * inertia[i] / step;
       if (driver.damping[i] > cap) {
@@ -313,14 +350,14 @@ void SimWorld::Impl::build() {
       }
     }
   }
-  system.realize(state, SimTK::Stage::Position);
-  setUpContactPairs(state);
-  makeIntegrator(state);
+  system.realize(initial, SimTK::Stage::Position);
+  setUpContactPairs(initial);
+  makeIntegrator(initial);
   updateSnapshot();
 }
 
 void SimWorld::Impl::updateSnapshot() {
-  const SimTK::State& state = integrator->getState();
+  const SimTK::State& state = current();
   Snapshot next;
   next.time = static_cast<double>(steps) * step;
   if (spec.robot) {
@@ -346,7 +383,11 @@ void SimWorld::Impl::updateSnapshot() {
 
 void SimWorld::Impl::stepOnce() {
   const double target = static_cast<double>(steps + 1) * step;
-  while (integrator->getTime() < target - 1e-12) integrator->stepTo(target);
+  if (integrator) {
+    while (integrator->getTime() < target - 1e-12) integrator->stepTo(target);
+  } else {
+    semiExplicitStep();
+  }
   ++steps;
 }
 
@@ -418,20 +459,19 @@ void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
                                 "' in the world (objects: " + (known.empty() ? "none" : known) +
                                 ")");
   }
-  SimTK::State state = impl_->integrator->getState();
+  SimTK::State state = impl_->current();
   if (objects[i].info.fixed) {
     std::lock_guard<std::mutex> poseLock(impl_->contact.poseMutex);
     impl_->contact.shapes[i].pose.updP() = toSimbody(pos);
   } else {
-    // Read from the integrator's own state: a copied State's cache is not trusted by Simbody.
-    SimTK::Transform pose = impl_->objectBodies[i].getBodyTransform(impl_->integrator->getState());
+    // Read from the live state: a copied State's cache is not trusted by Simbody.
+    SimTK::Transform pose = impl_->objectBodies[i].getBodyTransform(impl_->current());
     pose.updP() = toSimbody(pos);
     impl_->objectBodies[i].setQToFitTransform(state, pose);
     impl_->objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
   }
-  // Forces were computed for the old pose; the integrator must start over from the new one.
-  state.invalidateAll(SimTK::Stage::Position);
-  impl_->integrator->initialize(state);
+  // Forces were computed for the old pose; the integration starts over from the new one.
+  impl_->restart(std::move(state));
   impl_->updateSnapshot();
 }
 
