@@ -1,0 +1,112 @@
+// runTrajectory (SPEC §7, thesis §5.1): follows a trajectory file through the joint driver.
+//   (runTrajectory){ file="trajectory.dat" start_tol=0.05 track_tol=0.1 settle_time=2 }
+// FILEERR: the file is missing, empty, malformed or of the wrong dimension.
+// MOVEERR: the robot is not within start_tol of the first row, or the tracking error
+//          max |q_ref - q| exceeds track_tol (something is in the way), or the robot does not
+//          settle within start_tol of the last row within settle_time after the end.
+// CONV:    the last row is reached within start_tol; the final reference is held afterwards.
+#include <relact/sdk.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "TrajectoryReader.h"
+
+namespace {
+
+std::string fmt(double x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
+/// Largest |a_i - b_i| and its index.
+double maxAbsDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::Index* at) {
+  return (a - b).cwiseAbs().maxCoeff(at);
+}
+
+}  // namespace
+
+struct RunTrajectory : relact::ActivityS {
+  void configure() override {
+    file_ = params.stringOr("file", "trajectory.dat");
+    startTol_ = positive("start_tol", 0.05);
+    trackTol_ = positive("track_tol", 0.1);
+    settleTime_ = positive("settle_time", 2.0);
+
+    relact::Robot& r = robot();
+    const auto& joints = r.model().jointNames();
+    path_ = outputPath(file_);
+    traj_ = relact::runtrajectory::readTrajectory(path_, joints);
+
+    const Eigen::VectorXd q = r.state().q;
+    Eigen::Index j = 0;
+    const double err = maxAbsDiff(q, traj_.q.front(), &j);
+    if (err > startTol_)
+      throw relact::MoveException(name() + ": the robot is not at the start of " + path_ +
+                                  ": joint " + joints[static_cast<std::size_t>(j)] +
+                                  " differs by " + fmt(err) + " (start_tol=" + fmt(startTol_) +
+                                  ")");
+    log(name() + ": following " + path_ + " (" + std::to_string(traj_.t.size()) + " rows, " +
+        fmt(traj_.duration()) + " s)");
+  }
+
+  void activitySpinnerStep(double) override {
+    relact::Robot& r = robot();
+    const Eigen::VectorXd q = r.state().q;
+    const auto& joints = r.model().jointNames();
+
+    // The robot had one tick to follow the reference set at the previous step.
+    if (haveRef_) {
+      Eigen::Index j = 0;
+      const double err = maxAbsDiff(qRef_, q, &j);
+      if (err > trackTol_)
+        throw relact::MoveException(name() + ": tracking error " + fmt(err) + " at joint " +
+                                    joints[static_cast<std::size_t>(j)] + " passed track_tol=" +
+                                    fmt(trackTol_) + " at t=" + fmt(activityTime) + " s of " +
+                                    fmt(traj_.duration()) + " s (something is in the way?)");
+    }
+
+    traj_.sample(activityTime, qRef_, qdotRef_);
+    r.setReference(qRef_, qdotRef_);
+    haveRef_ = true;
+
+    if (activityTime >= traj_.duration()) {
+      Eigen::Index j = 0;
+      const double err = maxAbsDiff(traj_.q.back(), q, &j);
+      if (err <= startTol_) {
+        if (!converged_) {
+          converged_ = true;
+          changeState(relact::CONV);
+        }
+      } else if (!converged_ && activityTime > traj_.duration() + settleTime_) {
+        throw relact::MoveException(name() + ": joint " + joints[static_cast<std::size_t>(j)] +
+                                    " still " + fmt(err) + " from the end of " + path_ + " " +
+                                    fmt(settleTime_) + " s after it (start_tol=" + fmt(startTol_) +
+                                    ")");
+      }
+    }
+  }
+
+ private:
+  double positive(const char* key, double fallback) const {
+    if (params.has(key) && !params.number(key))
+      throw relact::ActivityException("runTrajectory: parameter " + std::string(key) +
+                                      " must be a number");
+    const double v = params.numberOr(key, fallback);
+    if (!(v > 0) || !std::isfinite(v))
+      throw relact::ActivityException("runTrajectory: parameter " + std::string(key) +
+                                      " must be a number > 0, got " + fmt(v));
+    return v;
+  }
+
+  std::string file_, path_;
+  double startTol_ = 0.05, trackTol_ = 0.1, settleTime_ = 2.0;
+  relact::runtrajectory::Trajectory traj_;
+  Eigen::VectorXd qRef_, qdotRef_;
+  bool haveRef_ = false;
+  bool converged_ = false;
+};
+
+RELACT_REGISTER_ACTIVITY(RunTrajectory, "runTrajectory")

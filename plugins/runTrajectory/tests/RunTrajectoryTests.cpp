@@ -1,0 +1,222 @@
+// runTrajectory's suite: a real kernel (relact::testing::Harness) with the 7-DOF arm.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+#include <relact/ActivityException.h>
+#include <relact/testing/Harness.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "TrajectoryReader.h"
+
+using relact::testing::Harness;
+using relact::testing::HarnessOptions;
+
+namespace {
+
+const char* kQ0 = "[0, -0.4, 0, -2.0, 0, 1.6, 0.8]";
+
+std::string scenario(const std::string& objects = "") {
+  std::string s =
+      "kernel: { rate_hz: 100 }\n"
+      "world:\n"
+      "  robot:\n"
+      "    urdf: robots/arm7.urdf\n"
+      "    q0: " +
+      std::string(kQ0) +
+      "\n"
+      "    frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }\n";
+  if (!objects.empty()) s += "  objects:\n" + objects;
+  return s;
+}
+
+HarnessOptions options() {
+  HarnessOptions o;
+  o.baseDir = RELACT_CONFIGS_DIR;
+  return o;
+}
+
+std::string header(const relact::Robot& r) {
+  std::string s = "# relact trajectory v1\n# joints:";
+  for (const auto& j : r.model().jointNames()) s += " " + j;
+  return s + "\n";
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+/// Joint 1 moves by `delta` rad along a minimum-jerk profile; the other joints stay at q0.
+std::string smoothTrajectory(const relact::Robot& r, double delta, double duration, int steps) {
+  const Eigen::VectorXd q0 = r.state().q;
+  std::string s = header(r);
+  for (int i = 0; i <= steps; ++i) {
+    const double t = duration * i / steps;
+    const double x = static_cast<double>(i) / steps;
+    const double shape = x * x * x * (10 - 15 * x + 6 * x * x);
+    Eigen::VectorXd q = q0;
+    q[0] += delta * shape;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", t);
+    s += buf;
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      std::snprintf(buf, sizeof buf, " %.17g", q[k]);
+      s += buf;
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string stateMessage(const Harness& h, const std::string& state) {
+  auto facts = h.query("(" + state + " runTrajectory)");
+  return facts.empty() ? std::string() : facts.front();
+}
+
+}  // namespace
+
+TEST_CASE("a missing file is fileerr naming the file") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  h.fact("(runTrajectory){ file=\"nothing_here.dat\" }");
+  CHECK(h.runUntil("(fileerr runTrajectory)", 0.2));
+  CHECK(stateMessage(h, "fileerr").find("nothing_here.dat") != std::string::npos);
+}
+
+TEST_CASE("an empty file is fileerr") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  writeFile(h.outputDir() + "/trajectory.dat", "");
+  h.fact("(runTrajectory)");
+  CHECK(h.runUntil("(fileerr runTrajectory)", 0.2));
+  CHECK(stateMessage(h, "fileerr").find("empty") != std::string::npos);
+}
+
+TEST_CASE("a malformed line is fileerr naming the line") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  const relact::Robot& r = *h.world()->robot();
+  std::string text = smoothTrajectory(r, 0.1, 1.0, 10);
+  // Line 5 is the third data line: replace its second field by a word.
+  std::string::size_type pos = 0;
+  for (int i = 0; i < 4; ++i) pos = text.find('\n', pos) + 1;
+  const auto space = text.find(' ', pos);
+  text.insert(space + 1, "oops");
+  writeFile(h.outputDir() + "/bad.dat", text);
+  h.fact("(runTrajectory){ file=\"bad.dat\" }");
+  REQUIRE(h.runUntil("(fileerr runTrajectory)", 0.2));
+  const std::string msg = stateMessage(h, "fileerr");
+  CHECK(msg.find("bad.dat:5:") != std::string::npos);
+  CHECK_FALSE(h.isTrue("(running runTrajectory)"));
+}
+
+TEST_CASE("a non-increasing time is fileerr naming the line") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  const relact::Robot& r = *h.world()->robot();
+  std::string text = header(r) +
+                     "0 0 -0.4 0 -2 0 1.6 0.8\n0.5 0 -0.4 0 -2 0 1.6 0.8\n"
+                     "0.5 0 -0.4 0 -2 0 1.6 0.8\n";
+  writeFile(h.outputDir() + "/trajectory.dat", text);
+  h.fact("(runTrajectory)");
+  REQUIRE(h.runUntil("(fileerr runTrajectory)", 0.2));
+  CHECK(stateMessage(h, "fileerr").find("trajectory.dat:5:") != std::string::npos);
+}
+
+TEST_CASE("a file for another robot is fileerr: wrong dimension") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  writeFile(h.outputDir() + "/trajectory.dat",
+            "# relact trajectory v1\n# joints: joint1 joint2\n0 0 0\n1 0.1 0.1\n");
+  h.fact("(runTrajectory)");
+  REQUIRE(h.runUntil("(fileerr runTrajectory)", 0.2));
+  CHECK(stateMessage(h, "fileerr").find("wrong dimension") != std::string::npos);
+
+  // Right header, but a data line with one joint missing.
+  Harness h2(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  std::string text =
+      header(*h2.world()->robot()) + "0 0 -0.4 0 -2 0 1.6 0.8\n1 0 -0.4 0 -2 0 1.6\n";
+  writeFile(h2.outputDir() + "/trajectory.dat", text);
+  h2.fact("(runTrajectory)");
+  REQUIRE(h2.runUntil("(fileerr runTrajectory)", 0.2));
+  const std::string msg = stateMessage(h2, "fileerr");
+  CHECK(msg.find("trajectory.dat:4:") != std::string::npos);
+  CHECK(msg.find("wrong dimension") != std::string::npos);
+}
+
+TEST_CASE("a trajectory that starts elsewhere is moveerr") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  const relact::Robot& r = *h.world()->robot();
+  writeFile(h.outputDir() + "/trajectory.dat",
+            header(r) + "0 0.3 -0.4 0 -2 0 1.6 0.8\n1 0.4 -0.4 0 -2 0 1.6 0.8\n");
+  h.fact("(runTrajectory)");
+  REQUIRE(h.runUntil("(moveerr runTrajectory)", 0.2));
+  CHECK(stateMessage(h, "moveerr").find("joint1") != std::string::npos);
+}
+
+TEST_CASE("a short smooth trajectory converges with the robot near its end") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  const Eigen::VectorXd q0 = r.state().q;
+  writeFile(h.outputDir() + "/trajectory.dat", smoothTrajectory(r, 0.8, 2.0, 50));
+  h.fact("(runTrajectory)");
+  h.tick();
+  CHECK(h.isTrue("(running runTrajectory)"));
+  h.runFor(1.0);
+  CHECK_FALSE(h.isTrue("(conv runTrajectory)"));  // the file lasts 2 s
+  REQUIRE(h.runUntil("(conv runTrajectory)", 3.0));
+  CHECK(h.time() >= 2.0);
+  Eigen::VectorXd qEnd = q0;
+  qEnd[0] += 0.8;
+  CHECK((r.state().q - qEnd).cwiseAbs().maxCoeff() < 0.05);
+  // Converging does not end the activity: it keeps holding the last row.
+  h.runFor(0.5);
+  CHECK(h.isTrue("(conv runTrajectory)"));
+  CHECK((r.state().q - qEnd).cwiseAbs().maxCoeff() < 0.05);
+}
+
+TEST_CASE("a fixed box in the way is moveerr") {
+  // Where the end effector is half-way along the motion, with the same kinematics.
+  Eigen::Vector3d mid;
+  {
+    Harness probe(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+    const relact::Robot& r = *probe.world()->robot();
+    const auto& model = r.model();
+    auto data = model.createData();
+    Eigen::VectorXd q = r.state().q;
+    q[0] += 0.6;
+    model.forwardKinematics(q, data);
+    mid = model.framePose(data, model.frameId("endeff")).translation();
+  }
+  char objects[256];
+  std::snprintf(objects, sizeof objects,
+                "    - { name: wall, shape: box, size: [0.1, 0.1, 0.1], pos: [%.4f, %.4f, %.4f], "
+                "fixed: true }\n",
+                mid.x(), mid.y(), mid.z());
+  Harness h(scenario(objects), {RUNTRAJECTORY_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  writeFile(h.outputDir() + "/trajectory.dat", smoothTrajectory(r, 1.2, 2.0, 50));
+  h.fact("(runTrajectory)");
+  REQUIRE(h.runUntil("(moveerr runTrajectory)", 4.0));
+  CHECK_FALSE(h.isTrue("(conv runTrajectory)"));
+  INFO(stateMessage(h, "moveerr"));
+  CHECK(stateMessage(h, "moveerr").find("tracking error") != std::string::npos);
+}
+
+TEST_CASE("the reader interpolates between rows and holds the last row") {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "relact_runTrajectory_reader_test.dat").string();
+  writeFile(path, "# relact trajectory v1\n# joints: a b\n# a comment\n\n0 0 0\n1 1 2\n3 1 2\n");
+  auto traj = relact::runtrajectory::readTrajectory(path, {"a", "b"});
+  std::remove(path.c_str());
+  REQUIRE(traj.t.size() == 3);
+  Eigen::VectorXd q, v;
+  traj.sample(0.5, q, v);
+  CHECK(q[0] == doctest::Approx(0.5));
+  CHECK(q[1] == doctest::Approx(1.0));
+  CHECK(v[0] > 0);
+  traj.sample(5.0, q, v);
+  CHECK(q[1] == doctest::Approx(2.0));
+  CHECK(v.norm() == 0.0);
+  CHECK_THROWS_AS(relact::runtrajectory::readTrajectory(path, {"a", "b"}), relact::FileException);
+}
