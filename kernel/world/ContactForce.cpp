@@ -107,10 +107,10 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
   const ContactSphere& sphere = data_.spheres[pair.sphere];
   const ContactShape& shape = data_.shapes[pair.shape];
-  const SimTK::MobilizedBody& sphereBody = matter_.getMobilizedBody(sphere.body);
-  const SimTK::Vec3 center = sphereBody.getBodyTransform(state) * sphere.center;
+  const SimTK::Vec3 center = bodyPoses_[sphere.body] * sphere.center;
   const SimTK::Vec3 local = ~shapePose * center;
   if (local.normSqr() > SimTK::square(shape.boundingRadius + sphere.radius)) return;
+  const SimTK::MobilizedBody& sphereBody = matter_.getMobilizedBody(sphere.body);
   SimTK::Vec3 localNormal;
   const double depth = sphere.radius - signedDistance(shape.shape, local, localNormal);
   if (depth <= 0) return;
@@ -118,8 +118,8 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
   // Equal and opposite forces at one point on the shape's surface conserve momentum.
   const SimTK::Vec3 point = center - normal * (sphere.radius - depth);
   const SimTK::MobilizedBody& shapeBody = matter_.getMobilizedBody(shape.body);
-  const SimTK::Vec3 onSphere = ~sphereBody.getBodyTransform(state) * point;
-  const SimTK::Vec3 onShape = ~shapeBody.getBodyTransform(state) * point;
+  const SimTK::Vec3 onSphere = ~bodyPoses_[sphere.body] * point;
+  const SimTK::Vec3 onShape = ~bodyPoses_[shape.body] * point;
   const SimTK::Vec3 velocity = sphereBody.findStationVelocityInGround(state, onSphere) -
                                shapeBody.findStationVelocityInGround(state, onShape);
   const double approach = -(~velocity * normal);
@@ -138,12 +138,17 @@ void ContactForce::calcForce(const SimTK::State& state,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                              SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   data_.touching.clear();
+  if (data_.pairs.empty()) return;
+  // Each body's pose once per evaluation: Simbody's per-call cache lookup costs more than the
+  // sphere test it feeds.
+  bodyPoses_.resize(matter_.getNumBodies());
+  for (SimTK::MobilizedBodyIndex b(0); b < matter_.getNumBodies(); ++b)
+    bodyPoses_[b] = matter_.getMobilizedBody(b).getBodyTransform(state);
   std::lock_guard<std::mutex> lock(data_.poseMutex);
   for (const ContactPair& pair : data_.pairs) {
     const ContactShape& shape = data_.shapes[pair.shape];
-    const SimTK::MobilizedBody& body = matter_.getMobilizedBody(shape.body);
-    const SimTK::Transform pose =
-        shape.body == SimTK::GroundIndex ? shape.pose : body.getBodyTransform(state);
+    const SimTK::Transform& pose =
+        shape.body == SimTK::GroundIndex ? shape.pose : bodyPoses_[shape.body];
     applyPair(state, pair, pose, bodyForces);
   }
 }

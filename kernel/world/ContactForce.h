@@ -70,6 +70,7 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const ContactData& data_;
+  mutable std::vector<SimTK::Transform> bodyPoses_;  ///< by MobilizedBodyIndex, per evaluation
 };
 
 }  // namespace relact::internal
