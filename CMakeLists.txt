@@ -38,7 +38,9 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(RELACT_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/lib/relact/plugins")
-set(RELACT_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/relact/plugins")
+# Fixed (not CMAKE_INSTALL_LIBDIR): the installed relact finds them at ../lib/relact/plugins.
+set(RELACT_PLUGIN_INSTALL_DIR "lib/relact/plugins")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -11,9 +11,5 @@ add_library(relact_kernel STATIC
 add_library(relact::kernel ALIAS relact_kernel)
 target_include_directories(relact_kernel PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
 target_link_libraries(relact_kernel PUBLIC
-  relact::sdk relact_common relact::relational yaml-cpp
+  relact::sdk relact_common relact::relational relact::world yaml-cpp
   Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
-if(TARGET relact_world)
-  target_link_libraries(relact_kernel PUBLIC relact::world)
-  target_compile_definitions(relact_kernel PRIVATE RELACT_WITH_WORLD=1)
-endif()

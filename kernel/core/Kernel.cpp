@@ -8,10 +8,8 @@
 
 #include "common/InputError.h"
 #include "relational/FactParser.h"
-#ifdef RELACT_WITH_WORLD
 #include "world/SimWorld.h"
 #include "world/WorldSpec.h"
-#endif
 
 namespace relact::internal {
 namespace fs = std::filesystem;
@@ -79,14 +77,10 @@ KernelServices Kernel::services() {
 void Kernel::load(const Scenario& scenario) {
   scenario_ = scenario;
   if (scenario_.world && !scenario_.world.IsNull()) {
-#ifdef RELACT_WITH_WORLD
     std::unique_ptr<SimWorld> sim = SimWorld::create(parseWorldSpec(scenario_.world, scenario_.file));
     for (const std::string& w : sim->warnings()) logger_.warning("world", w);
     simulation_ = sim.get();
     world_ = std::move(sim);
-#else
-    throw InputError(scenario_.file, 0, 0, "this build has no world simulation");
-#endif
   }
   std::vector<std::string> folders;
   if (options_.loadBundledPlugins) {
@@ -107,6 +101,7 @@ void Kernel::load(const Scenario& scenario) {
   chainer_ = std::make_unique<ForwardChainer>(scenario_.rules, scenario_.kernel.maxChainIterations);
   eventFired_.assign(scenario_.events.size(), false);
   eventArmedAt_.assign(scenario_.events.size(), -1.0);
+  for (const Fact& f : scenario_.rules.facts()) state_.apply(f);  // facts in rule files
   for (const Fact& f : scenario_.facts) state_.apply(f);
   settle();
 }
@@ -127,9 +122,7 @@ void Kernel::tick() {
   if (quitRequested_) return;
   waitForWorkersInLockstep();
   advanceClock();
-#ifdef RELACT_WITH_WORLD
   if (simulation_) simulation_->advanceTo(time_.load());
-#endif
   fireScriptedEvents();
   settle();  // facts added since the last tick start their activities before the step
   stepActivities();
@@ -186,9 +179,7 @@ void Kernel::fireScriptedEvents() {
                                   ": cannot move '" + e.moveObject + "': the scenario has no world");
     } else {
       try {
-#ifdef RELACT_WITH_WORLD
         simulation_->moveObject(e.moveObject, e.to);
-#endif
         logger_.info("events", "moved " + e.moveObject);
       } catch (const std::exception& ex) {
         logger_.error("events", scenario_.file + ":" + std::to_string(e.line) + ": " + ex.what());

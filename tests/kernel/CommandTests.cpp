@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "Subprocess.h"
@@ -93,4 +94,27 @@ TEST_CASE("SIGINT aborts the activities and the kernel lives on; a second one ex
   CHECK(r.exitCode == 130);
   CHECK(r.err.find("second interrupt") != std::string::npos);
   fs::remove(events);
+}
+
+TEST_CASE("the README's first scenario runs and reaches its goal") {
+  std::string readme = readFile(std::string(SOURCE_DIR) + "/README.md");
+  std::string open = "```yaml first-scenario\n";
+  auto begin = readme.find(open);
+  REQUIRE(begin != std::string::npos);
+  begin += open.size();
+  auto end = readme.find("```", begin);
+  REQUIRE(end != std::string::npos);
+  std::string file = temp("first-scenario.yaml");
+  {
+    std::ofstream out(file);
+    out << readme.substr(begin, end - begin);
+  }
+  std::string final = temp("first.final");
+  ProcessResult r = runRelact({"run", file, "--quiet", "--final-state", final});
+  CHECK(r.exitCode == 0);
+  CHECK(readFile(final).find("(conv Timer second)") != std::string::npos);
+  CHECK(readFile(std::string(SOURCE_DIR) + "/configs/examples/timers.yaml")
+            .find(readme.substr(begin, end - begin)) != std::string::npos);
+  fs::remove(file);
+  fs::remove(final);
 }

@@ -1,0 +1,5 @@
+relact_add_activity(Noop SOURCES Noop.cpp OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench-plugins NO_INSTALL)
+add_executable(kernel_bench kernel_bench.cpp)
+target_link_libraries(kernel_bench PRIVATE relact::kernel)
+target_compile_definitions(kernel_bench PRIVATE NOOP_PLUGIN="${CMAKE_BINARY_DIR}/bench-plugins/Noop.so")
+add_dependencies(kernel_bench Noop)
