@@ -6,6 +6,7 @@
 #include <random>
 
 #include "WorldTestUtil.h"
+#include "world/ContactForce.h"
 #include "world/SimbodyRobot.h"
 #include "world/UrdfRobot.h"
 
@@ -169,5 +170,67 @@ TEST_SUITE("world.kinematics") {
 )");
     compareWithSimbody(urdf.path(), someBase());
     compareWithFiniteDifferences(urdf.path());
+  }
+}
+
+// The planners' distances (KinematicModel::distance) against the simulation's contact geometry:
+// the sphere on planar2's forearm, placed by Simbody, measured by ContactForce's signed distance.
+TEST_SUITE("world.kinematics") {
+  TEST_CASE("link-object distances match the simulation's contact geometry; gradients match FD") {
+    const RobotDescription description =
+        loadRobotDescription(relact::test::robotPath("planar2.urdf"));
+    const auto model = buildKinematicModel(description, {});
+    SimbodyReference reference(description, Eigen::Isometry3d::Identity());
+    int sphere = -1;  // planar2's forearm-tip sphere: a == b
+    for (std::size_t i = 0; i < model->collisionBodies().size(); ++i) {
+      const CollisionBody& body = model->collisionBodies()[i];
+      if (body.link == 2 && (body.a - body.b).norm() < 1e-12) sphere = static_cast<int>(i);
+    }
+    REQUIRE(sphere >= 0);
+    const CollisionBody& body = model->collisionBodies()[sphere];
+    std::vector<ObjectInfo> objects(3);
+    objects[0].shape.type = ShapeType::Box;
+    objects[0].shape.size = Eigen::Vector3d(0.3, 0.4, 0.2);
+    objects[0].pose.translation() << 0.6, 0.05, -0.2;
+    objects[0].pose.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    objects[1].shape.type = ShapeType::Sphere;
+    objects[1].shape.radius = 0.1;
+    objects[1].pose.translation() << 0.3, 0.0, 0.5;
+    objects[2].shape.type = ShapeType::Cylinder;
+    objects[2].shape.radius = 0.05;
+    objects[2].shape.length = 0.3;
+    objects[2].pose.translation() << -0.4, 0.02, 0.2;
+    KinematicData data = model->createData();
+    std::mt19937 rng(3);
+    for (int trial = 0; trial < 30; ++trial) {
+      const Eigen::VectorXd q = randomConfiguration(*model, rng);
+      model->forwardKinematics(q, data);
+      reference.setQ(q);
+      const SimTK::Vec3 center =
+          reference.robot.links[body.link].getBodyTransform(reference.state) * toSimbody(body.a);
+      for (const ObjectInfo& object : objects) {
+        SimTK::Vec3 normal;
+        const SimTK::Vec3 local = ~toSimbody(object.pose) * center;
+        const double expected = signedDistance(object.shape, local, normal) - body.radius;
+        Eigen::VectorXd gradient(model->dof());
+        const double d = model->distance(data, sphere, object, gradient);
+        CAPTURE(static_cast<int>(object.shape.type));
+        CHECK(d == doctest::Approx(expected).epsilon(1e-9).scale(1));
+        // Gradient against central differences of the model's own distance.
+        const double h = 1e-6;
+        for (int i = 0; i < model->dof(); ++i) {
+          Eigen::VectorXd plus = q, minus = q;
+          plus[i] += h;
+          minus[i] -= h;
+          Eigen::VectorXd unused(model->dof());
+          KinematicData other = model->createData();
+          model->forwardKinematics(plus, other);
+          const double up = model->distance(other, sphere, object, unused);
+          model->forwardKinematics(minus, other);
+          const double down = model->distance(other, sphere, object, unused);
+          CHECK(gradient[i] == doctest::Approx((up - down) / (2 * h)).epsilon(1e-5).scale(1));
+        }
+      }
+    }
   }
 }
