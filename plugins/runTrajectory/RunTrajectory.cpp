@@ -3,10 +3,13 @@
 // FILEERR: the file is missing, empty, malformed or of the wrong dimension.
 // MOVEERR: the robot is not within start_tol of the first row, or the tracking error
 //          max |q_ref - q| exceeds track_tol (something is in the way), or the robot does not
-//          settle within start_tol of the last row within settle_time after the end.
+//          settle within start_tol of the last row within settle_time after the end. On a
+//          tracking error the reference backs off `backoff` s (default 0.3) along the path
+//          from the last point tracked within track_tol/4, and the driver holds it there.
 // CONV:    the last row is reached within start_tol; the final reference is held afterwards.
 #include <relact/sdk.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -34,6 +37,9 @@ struct RunTrajectory : relact::ActivityS {
     startTol_ = positive("start_tol", 0.05);
     trackTol_ = positive("track_tol", 0.1);
     settleTime_ = positive("settle_time", 2.0);
+    backoff_ = params.numberOr("backoff", 0.3);
+    if (!(backoff_ >= 0) || !std::isfinite(backoff_))
+      throw relact::ActivityException("runTrajectory: parameter backoff must be a number >= 0");
 
     relact::Robot& r = robot();
     const auto& joints = r.model().jointNames();
@@ -61,11 +67,20 @@ struct RunTrajectory : relact::ActivityS {
     if (haveRef_) {
       Eigen::Index j = 0;
       const double err = maxAbsDiff(qRef_, q, &j);
-      if (err > trackTol_)
-        throw relact::MoveException(name() + ": tracking error " + fmt(err) + " at joint " +
-                                    joints[static_cast<std::size_t>(j)] + " passed track_tol=" +
-                                    fmt(trackTol_) + " at t=" + fmt(activityTime) + " s of " +
-                                    fmt(traj_.duration()) + " s (something is in the way?)");
+      if (err <= 0.25 * trackTol_) lastGoodTime_ = activityTime;
+      if (err > trackTol_) {
+        // Stop pushing: back off along the path to where it was tracked well, so that a
+        // replan starts from a free configuration. The driver holds this reference after the
+        // activity is removed.
+        const double back = std::max(0.0, lastGoodTime_ - backoff_);
+        traj_.sample(back, qRef_, qdotRef_);
+        r.setReference(qRef_, Eigen::VectorXd::Zero(qRef_.size()));
+        throw relact::MoveException(
+            name() + ": tracking error " + fmt(err) + " at joint " +
+            joints[static_cast<std::size_t>(j)] + " passed track_tol=" + fmt(trackTol_) +
+            " at t=" + fmt(activityTime) + " s of " + fmt(traj_.duration()) +
+            " s (something is in the way?); backing off to t=" + fmt(back) + " s");
+      }
     }
 
     traj_.sample(activityTime, qRef_, qdotRef_);
@@ -102,7 +117,8 @@ struct RunTrajectory : relact::ActivityS {
   }
 
   std::string file_, path_;
-  double startTol_ = 0.05, trackTol_ = 0.1, settleTime_ = 2.0;
+  double startTol_ = 0.05, trackTol_ = 0.1, settleTime_ = 2.0, backoff_ = 0.3;
+  double lastGoodTime_ = 0.0;
   relact::runtrajectory::Trajectory traj_;
   Eigen::VectorXd qRef_, qdotRef_;
   bool haveRef_ = false;

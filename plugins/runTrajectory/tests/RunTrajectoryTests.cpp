@@ -201,6 +201,14 @@ TEST_CASE("a fixed box in the way is moveerr") {
   CHECK_FALSE(h.isTrue("(conv runTrajectory)"));
   INFO(stateMessage(h, "moveerr"));
   CHECK(stateMessage(h, "moveerr").find("tracking error") != std::string::npos);
+  // It backed off along its path: the driver holds an earlier point of the motion, away from
+  // the box, and the arm settles there after the activity is gone.
+  const Eigen::VectorXd held = r.reference().first;
+  const double q1AtError = r.state().q[0];
+  h.fact("(runTrajectory)!");
+  h.runFor(1.0);
+  CHECK(held[0] < q1AtError);
+  CHECK((r.state().q - held).cwiseAbs().maxCoeff() < 0.05);
 }
 
 TEST_CASE("the reader interpolates between rows and holds the last row") {
