@@ -1,0 +1,11 @@
+# End-to-end tests of the reference experiment (SPEC §9, configs/experiment): each variant runs
+# the relact binary as a child process and checks the exit code and the order of the facts in
+# its --events JSONL.
+add_executable(experiment_tests ExperimentTests.cpp ${PROJECT_SOURCE_DIR}/tests/kernel/Subprocess.cpp)
+target_include_directories(experiment_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)
+target_link_libraries(experiment_tests PRIVATE doctest::doctest)
+target_compile_definitions(experiment_tests PRIVATE
+  RELACT_BINARY="$<TARGET_FILE:relact>"
+  EXPERIMENT_DIR="${PROJECT_SOURCE_DIR}/configs/experiment")
+add_dependencies(experiment_tests relact KOMO runTrajectory Timer)
+add_test(NAME experiment COMMAND experiment_tests)
