@@ -1,0 +1,205 @@
+// Control (SPEC §7, thesis §4.3.1): a PD law in task space, executed through the joint driver.
+//   (Control pos FRAME TARGET){ tol=.01 PD=[1,1,1,10] offset=[0,0,0] }  frame to an object
+//   (Control pos FRAME){ target=[x,y,z] tol=.01 }                       frame to a point
+//   (Control qItself){ target=[q1,...,qn] tol=.01 }                      joint-space target
+// PD = [decay time s, damping ratio, max velocity, max acceleration] as in the original: the
+// error decays to 10 % in `decay time`. The law runs on a reference configuration q_r that the
+// driver tracks: a = Kp e - Kd y'_r (clipped to max acceleration), v = y'_r + a dt (clipped
+// to max velocity), q'_r = J^T (J J^T + lambda^2 I)^-1 v (damped least squares with the
+// frame's position Jacobian), q_r += q'_r dt within the joint limits. q_r never leads the
+// measured configuration by more than `max_lead` rad, so a blocked arm pushes with a bounded
+// force.
+// CONV while the measured error is within tol (RUNNING again beyond 2 tol). MOVEERR when the
+// error, outside tol, has not shrunk by 10 % within `stuck_time` s (default 1): blocked or out
+// of reach. ERROR on invalid parameters, an unknown frame or object.
+#include <relact/sdk.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace {
+
+std::string fmt(double x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
+}  // namespace
+
+struct Control : relact::ActivityS {
+  void configure() override {
+    if (symbols.size() < 2)
+      throw relact::ActivityException(
+          "Control: expected (Control pos FRAME TARGET) or (Control qItself), got " + fact);
+    relact::Robot& r = robot();
+    const relact::KinematicModel& m = r.model();
+    mode_ = symbols[1];
+    tol_ = positive("tol", 0.01);
+    std::vector<double> pd = params.array("PD").value_or(std::vector<double>{1, 1, 1, 10});
+    if (params.has("PD") && !params.array("PD"))
+      throw relact::ActivityException(
+          "Control: PD must be [decay time, damping, max vel, max acc]");
+    if (pd.size() != 4)
+      throw relact::ActivityException("Control: PD must have 4 numbers, got " +
+                                      std::to_string(pd.size()));
+    for (double v : pd)
+      if (!(v > 0) || !std::isfinite(v))
+        throw relact::ActivityException("Control: PD entries must be > 0");
+    // Natural gains of the original: lambda = -decay * damping / ln(0.1).
+    const double lambda = -pd[0] * pd[1] / std::log(0.1);
+    kp_ = 1.0 / (lambda * lambda);
+    kd_ = 2.0 * pd[1] / lambda;
+    maxVel_ = pd[2];
+    maxAcc_ = pd[3];
+    stuckTime_ = positive("stuck_time", 1.0);
+    maxLead_ = positive("max_lead", 0.2);
+    damping_ = positive("dls_damping", 0.05);
+
+    if (mode_ == "pos") {
+      if (symbols.size() < 3 || symbols.size() > 4)
+        throw relact::ActivityException("Control: expected (Control pos FRAME TARGET), got " +
+                                        fact);
+      frame_ = m.frameId(symbols[2]);
+      if (frame_ < 0)
+        throw relact::ActivityException("Control: the robot has no frame '" + symbols[2] + "'");
+      if (symbols.size() == 4) {
+        object_ = symbols[3];
+        if (!world().object(object_))
+          throw relact::ActivityException("Control: the world has no object '" + object_ + "'");
+        offset_ = vector3("offset", Eigen::Vector3d::Zero());
+      } else {
+        if (!params.has("target"))
+          throw relact::ActivityException(
+              "Control: (Control pos FRAME) needs target=[x,y,z] (or a TARGET object)");
+        point_ = vector3("target", Eigen::Vector3d::Zero());
+      }
+    } else if (mode_ == "qItself") {
+      if (symbols.size() != 2)
+        throw relact::ActivityException("Control: expected (Control qItself){ target=[...] }");
+      auto t = params.array("target");
+      if (!t || static_cast<int>(t->size()) != r.dof())
+        throw relact::ActivityException("Control: qItself needs target=[...] with " +
+                                        std::to_string(r.dof()) + " numbers");
+      qTarget_ = Eigen::Map<const Eigen::VectorXd>(t->data(), r.dof());
+      for (int i = 0; i < r.dof(); ++i)
+        if (qTarget_[i] < m.lowerLimits()[i] || qTarget_[i] > m.upperLimits()[i])
+          throw relact::ActivityException("Control: qItself target of " + m.jointNames()[i] + " (" +
+                                          fmt(qTarget_[i]) + ") is outside its limits");
+    } else {
+      throw relact::ActivityException("Control: unknown task '" + mode_ + "' (pos or qItself)");
+    }
+    data_ = m.createData();
+    J_.resize(3, r.dof());
+    qr_ = r.state().q;
+    qdr_ = Eigen::VectorXd::Zero(r.dof());
+  }
+
+  void activitySpinnerStep(double dt) override {
+    relact::Robot& r = robot();
+    const relact::KinematicModel& m = r.model();
+    const Eigen::VectorXd q = r.state().q;
+
+    const double err = error(m, q);
+    if (err <= tol_) {
+      if (statenum != relact::CONV) changeState(relact::CONV);
+    } else if (statenum == relact::CONV && err > 2 * tol_) {
+      changeState(relact::RUNNING);
+    }
+
+    // Stuck detection on the measured error.
+    if (err <= tol_ || err < 0.9 * checkError_) {
+      checkError_ = err;
+      checkTime_ = activityTime;
+    } else if (activityTime - checkTime_ > stuckTime_) {
+      throw relact::MoveException("Control: " + fact.substr(1, fact.size() - 2) +
+                                  " cannot progress: error " + fmt(err) + " (tol=" + fmt(tol_) +
+                                  ") has not shrunk by 10 % in " + fmt(stuckTime_) +
+                                  " s (blocked or out of reach)");
+    }
+
+    // The PD law on the reference configuration.
+    Eigen::VectorXd e, yd;
+    if (mode_ == "pos") {
+      m.forwardKinematics(qr_, data_);
+      m.framePositionJacobian(data_, frame_, J_);
+      e = target() - m.framePose(data_, frame_).translation();
+      yd = J_ * qdr_;
+    } else {
+      e = qTarget_ - qr_;
+      yd = qdr_;
+    }
+    Eigen::VectorXd a = kp_ * e - kd_ * yd;
+    if (a.norm() > maxAcc_) a *= maxAcc_ / a.norm();
+    Eigen::VectorXd v = yd + a * dt;
+    if (v.norm() > maxVel_) v *= maxVel_ / v.norm();
+    if (mode_ == "pos") {
+      Eigen::Matrix3d JJt = J_ * J_.transpose();
+      JJt.diagonal().array() += damping_ * damping_;
+      qdr_ = J_.transpose() * JJt.ldlt().solve(v);
+    } else {
+      qdr_ = v;
+    }
+    Eigen::VectorXd next = qr_ + qdr_ * dt;
+    next = next.cwiseMax(m.lowerLimits()).cwiseMin(m.upperLimits());
+    // Bound the lead over the measured configuration.
+    const Eigen::VectorXd lead = Eigen::VectorXd::Constant(q.size(), maxLead_);
+    next = next.cwiseMax(q - lead).cwiseMin(q + lead);
+    qdr_ = (next - qr_) / dt;
+    qr_ = next;
+    r.setReference(qr_, qdr_);
+  }
+
+ private:
+  Eigen::Vector3d target() {
+    if (object_.empty()) return point_;
+    auto o = world().object(object_);
+    if (!o) throw relact::ActivityException("Control: the object '" + object_ + "' is gone");
+    return o->pose.translation() + offset_;
+  }
+
+  /// The measured task error: position error in m, or the largest joint error in rad.
+  double error(const relact::KinematicModel& m, const Eigen::VectorXd& q) {
+    if (mode_ == "pos") {
+      m.forwardKinematics(q, data_);
+      return (target() - m.framePose(data_, frame_).translation()).norm();
+    }
+    return (qTarget_ - q).cwiseAbs().maxCoeff();
+  }
+
+  double positive(const char* key, double fallback) const {
+    if (params.has(key) && !params.number(key))
+      throw relact::ActivityException("Control: parameter " + std::string(key) +
+                                      " must be a number");
+    const double v = params.numberOr(key, fallback);
+    if (!(v > 0) || !std::isfinite(v))
+      throw relact::ActivityException("Control: parameter " + std::string(key) +
+                                      " must be a number > 0, got " + fmt(v));
+    return v;
+  }
+
+  Eigen::Vector3d vector3(const char* key, const Eigen::Vector3d& fallback) const {
+    if (!params.has(key)) return fallback;
+    auto a = params.array(key);
+    if (!a || a->size() != 3)
+      throw relact::ActivityException("Control: parameter " + std::string(key) +
+                                      " must be [x, y, z]");
+    return {(*a)[0], (*a)[1], (*a)[2]};
+  }
+
+  std::string mode_, object_;
+  int frame_ = -1;
+  Eigen::Vector3d point_ = Eigen::Vector3d::Zero(), offset_ = Eigen::Vector3d::Zero();
+  Eigen::VectorXd qTarget_;
+  double tol_ = 0.01, kp_ = 1, kd_ = 1, maxVel_ = 1, maxAcc_ = 10;
+  double stuckTime_ = 1, maxLead_ = 0.2, damping_ = 0.05;
+  double checkError_ = 1e300, checkTime_ = 0;
+  relact::KinematicData data_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd qr_, qdr_;
+};
+
+RELACT_REGISTER_ACTIVITY(Control, "Control")

@@ -1,0 +1,128 @@
+// Control's suite: a real kernel (relact::testing::Harness) with the 7-DOF arm.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+#include <relact/testing/Harness.h>
+
+#include <Eigen/Core>
+#include <string>
+
+using relact::testing::Harness;
+using relact::testing::HarnessOptions;
+
+namespace {
+
+std::string scenario(const std::string& objects) {
+  return "kernel: { rate_hz: 100 }\n"
+         "world:\n"
+         "  robot:\n"
+         "    urdf: robots/arm7.urdf\n"
+         "    q0: [0, -0.4, 0, -2.0, 0, 1.6, 0.8]\n"
+         "    frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }\n"
+         "  objects:\n" +
+         objects;
+}
+
+// A small marker out of the arm's way and a fixed box around a point the arm could reach.
+const std::string kObjects =
+    "    - { name: marker, shape: sphere, radius: 0.01, pos: [0.5, 0.2, 0.2], fixed: true }\n"
+    "    - { name: block,  shape: box, size: [0.2, 0.2, 0.2], pos: [0.5, -0.3, 0.3], fixed: true "
+    "}\n";
+
+HarnessOptions options() {
+  HarnessOptions o;
+  o.baseDir = RELACT_CONFIGS_DIR;
+  return o;
+}
+
+Eigen::Vector3d framePosition(const relact::Robot& r, const std::string& frame) {
+  const auto& m = r.model();
+  auto d = m.createData();
+  m.forwardKinematics(r.state().q, d);
+  return m.framePose(d, m.frameId(frame)).translation();
+}
+
+std::string stateFact(const Harness& h, const std::string& pattern) {
+  auto f = h.query(pattern);
+  return f.empty() ? std::string() : f.front();
+}
+
+}  // namespace
+
+TEST_CASE("pos: the end effector converges to a reachable point above an object and holds it") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  const Eigen::Vector3d goal(0.5, 0.2, 0.35);  // 15 cm above the marker
+  const double start = (framePosition(r, "endeff") - goal).norm();
+  REQUIRE(start > 0.2);
+  h.fact("(Control pos endeff marker){ tol=.01 offset=[0,0,0.15] PD=[1,1,1,10] }");
+  h.tick();
+  CHECK(h.isTrue("(running Control pos endeff marker)"));
+  REQUIRE(h.runUntil("(conv Control pos endeff marker)", 5.0));
+  CHECK((framePosition(r, "endeff") - goal).norm() <= 0.01);
+  // Converging does not end the activity: it stays there.
+  h.runFor(1.0);
+  CHECK(h.isTrue("(conv Control pos endeff marker)"));
+  CHECK((framePosition(r, "endeff") - goal).norm() <= 0.02);
+  h.fact("(Control pos endeff marker)!");
+  h.tick();
+  CHECK(h.query("(conv Control ?a ?b ?c)").empty());
+}
+
+TEST_CASE("pos: a point given as target=[x,y,z]") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  h.fact("(Control pos endeff){ target=[0.3,0.3,0.5] tol=.01 }");
+  REQUIRE(h.runUntil("(conv Control pos endeff)", 5.0));
+  CHECK((framePosition(r, "endeff") - Eigen::Vector3d(0.3, 0.3, 0.5)).norm() <= 0.01);
+}
+
+TEST_CASE("pos: the centre of a fixed box is blocked: moveerr") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  h.fact("(Control pos endeff block){ tol=.01 }");
+  REQUIRE(h.runUntil("(moveerr Control pos endeff block)", 8.0));
+  CHECK(stateFact(h, "(moveerr Control pos endeff block)").find("cannot progress") !=
+        std::string::npos);
+  CHECK_FALSE(h.isTrue("(conv Control pos endeff block)"));
+}
+
+TEST_CASE("pos: the same point without the box is reached") {
+  Harness h(
+      scenario(
+          "    - { name: far, shape: sphere, radius: 0.01, pos: [2, 2, 0.01], fixed: true }\n"),
+      {CONTROL_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  h.fact("(Control pos endeff){ target=[0.5,-0.3,0.3] tol=.01 }");
+  REQUIRE(h.runUntil("(conv Control pos endeff)", 5.0));
+  CHECK((framePosition(r, "endeff") - Eigen::Vector3d(0.5, -0.3, 0.3)).norm() <= 0.01);
+}
+
+TEST_CASE("pos: a point out of reach is moveerr") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  h.fact("(Control pos endeff){ target=[3,0,0.5] }");
+  CHECK(h.runUntil("(moveerr Control pos endeff)", 8.0));
+}
+
+TEST_CASE("qItself: joint-space target") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  Eigen::VectorXd target(7);
+  target << 0.5, -0.2, 0.1, -1.5, 0.2, 1.2, 0.3;
+  h.fact("(Control qItself){ target=[0.5,-0.2,0.1,-1.5,0.2,1.2,0.3] tol=.01 }");
+  REQUIRE(h.runUntil("(conv Control qItself)", 6.0));
+  CHECK((r.state().q - target).cwiseAbs().maxCoeff() <= 0.01);
+}
+
+TEST_CASE("invalid facts are errors with a message") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  h.fact("(Control pos endeff nothing)");
+  h.fact("(Control pos nosuchframe marker)");
+  h.fact("(Control qItself){ target=[1,2] }");
+  h.fact("(Control dance)");
+  h.tick(2);
+  CHECK(stateFact(h, "(error Control pos endeff nothing)").find("no object 'nothing'") !=
+        std::string::npos);
+  CHECK(stateFact(h, "(error Control pos nosuchframe marker)").find("no frame") !=
+        std::string::npos);
+  CHECK(stateFact(h, "(error Control qItself)").find("7 numbers") != std::string::npos);
+  CHECK(stateFact(h, "(error Control dance)").find("unknown task") != std::string::npos);
+}
