@@ -2,6 +2,7 @@
 // child process; the exit code and the facts of its --events JSONL, in order.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
+#include <signal.h>
 #include <stdlib.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "Subprocess.h"
@@ -16,6 +18,8 @@
 namespace fs = std::filesystem;
 using relact::test::readFile;
 using relact::test::runRelact;
+using relact::test::Subprocess;
+using relact::test::waitForText;
 
 namespace {
 
@@ -201,4 +205,32 @@ TEST_CASE("obstacle moved into the path: moveerr, replan from where the robot st
   for (int i = 0; i < 7; ++i) diff = std::max(diff, std::abs(q[i] - q0[i]));
   CHECK(t == 0.0);
   CHECK(diff > 0.05);
+}
+
+TEST_CASE("Ctrl+C while KOMO runs: abort KOMO, the kernel keeps running, a second one quits") {
+  std::string tmpl = (fs::temp_directory_path() / "relact-experiment-XXXXXX").string();
+  REQUIRE(mkdtemp(tmpl.data()) != nullptr);
+  const fs::path out = tmpl;
+  const std::string events = (out / "events.jsonl").string();
+  Subprocess p({RELACT_BINARY, "run", std::string(EXPERIMENT_DIR) + "/interrupt.yaml", "--out",
+                out.string(), "--events", events, "--timeout", "300", "--quiet"});
+  REQUIRE(waitForText(events, "(running KOMO)", 10.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  p.signal(SIGINT);
+  // KOMO stops within one iteration, long before its solve (seconds) would end.
+  CHECK(waitForText(events, "(abort KOMO)", 1.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  CHECK(p.running());  // the kernel goes on so that a strategy can react
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  p.signal(SIGINT);
+  auto result = p.wait(10.0);
+  INFO(result.err);
+  CHECK(result.exitCode == 130);
+  auto all = readEvents(events);
+  std::vector<std::string> added;
+  for (const auto& e : all)
+    if (e.op == "add") added.push_back(e.tuple);
+  CHECK(inOrder(added, {"(running KOMO)", "(abort KOMO)"}));
+  CHECK(std::count(added.begin(), added.end(), "(conv KOMO)") == 0);
+  CHECK_FALSE(fs::exists(out / "trajectory.dat"));
 }
