@@ -38,7 +38,8 @@ struct RunTrajectory : relact::ActivityS {
     trackTol_ = positive("track_tol", 0.1);
     settleTime_ = positive("settle_time", 2.0);
     backoff_ = params.numberOr("backoff", 0.3);
-    if (!(backoff_ >= 0) || !std::isfinite(backoff_))
+    if ((params.has("backoff") && !params.number("backoff")) || !(backoff_ >= 0) ||
+        !std::isfinite(backoff_))
       throw relact::ActivityException("runTrajectory: parameter backoff must be a number >= 0");
 
     relact::Robot& r = robot();

@@ -144,6 +144,19 @@ TEST_CASE("a file for another robot is fileerr: wrong dimension") {
   CHECK(msg.find("wrong dimension") != std::string::npos);
 }
 
+TEST_CASE("invalid parameters are errors") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  h.fact("(runTrajectory a){ track_tol=-1 }");
+  h.fact("(runTrajectory b){ backoff=\"far\" }");
+  h.tick(2);
+  const auto a = h.query("(error runTrajectory a)");
+  const auto b = h.query("(error runTrajectory b)");
+  REQUIRE(a.size() == 1);
+  REQUIRE(b.size() == 1);
+  CHECK(a.front().find("track_tol") != std::string::npos);
+  CHECK(b.front().find("backoff") != std::string::npos);
+}
+
 TEST_CASE("a trajectory that starts elsewhere is moveerr") {
   Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
   const relact::Robot& r = *h.world()->robot();
