@@ -17,24 +17,6 @@ using namespace relact::komo;
 
 namespace {
 
-std::vector<ObjectInfo> referenceScene() {
-  auto box = [](const char* name, Eigen::Vector3d size, Eigen::Vector3d pos) {
-    ObjectInfo o;
-    o.name = name;
-    o.shape.type = ShapeType::Box;
-    o.shape.size = size;
-    o.pose.translation() = pos;
-    return o;
-  };
-  ObjectInfo objA;
-  objA.name = "objA";
-  objA.shape.type = ShapeType::Sphere;
-  objA.shape.radius = 0.03;
-  objA.pose.translation() = Eigen::Vector3d(0.55, 0.25, 0.055);
-  return {box("table", {1.2, 0.8, 0.05}, {0.5, 0, 0}), objA,
-          box("obstacle", {0.05, 0.3, 0.3}, {0.5, 0, 0.175})};
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -75,7 +57,7 @@ int main(int argc, char** argv) {
   const KinematicModel model = testarms::arm7();
   Eigen::VectorXd q0(7);
   q0 << 0, -0.4, 0, -2.0, 0, 1.6, 0.8;
-  const std::vector<ObjectInfo> scene = referenceScene();
+  const std::vector<ObjectInfo> scene = testarms::referenceScene();
   std::printf("| T | KOMO ms | KOMO iters | KOMO cost | KOMO max viol | KOMO on target");
 #ifdef KOMO_BENCH_IPOPT
   std::printf(" | IPOPT ms | IPOPT iters | IPOPT cost | IPOPT max viol | speed-up");

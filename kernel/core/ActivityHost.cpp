@@ -119,9 +119,7 @@ std::string ActivityHost::applyFact(const std::string& text) {
 
 int ActivityHost::truth(const std::string& text, std::string* error) {
   try {
-    std::string t = text;
-    if (!t.empty() && t.front() != '(') t = "(" + t + ")";  // the thesis writes isTrue("conv KOMO")
-    return services_.state->matches(parseFact(t, key_).symbols) ? 1 : 0;
+    return services_.state->matches(parseFact(withParentheses(text), key_).symbols) ? 1 : 0;
   } catch (const std::exception& e) {
     if (error) *error = std::string("isTrue: ") + e.what();
     return -1;

@@ -28,13 +28,6 @@ std::string defaultCacheDir() {
       .string();
 }
 
-/// The thesis writes queries without parentheses: isTrue("conv KOMO").
-std::string withParentheses(const std::string& text) {
-  std::size_t first = text.find_first_not_of(" \t");
-  if (first == std::string::npos || text[first] == '(') return text;
-  return "(" + text + ")";
-}
-
 }  // namespace
 
 const char* toString(RunOutcome outcome) {

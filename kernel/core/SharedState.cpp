@@ -4,6 +4,12 @@
 
 namespace relact::internal {
 
+std::string withParentheses(const std::string& text) {
+  std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos || text[first] == '(') return text;
+  return "(" + text + ")";
+}
+
 bool isPattern(const std::vector<std::string>& tuple) {
   for (const std::string& s : tuple)
     if (s == "_" || (!s.empty() && s[0] == '?')) return true;

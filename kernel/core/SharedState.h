@@ -37,6 +37,9 @@ class SharedState {
   RelationalState state_;
 };
 
+/// The thesis writes queries without parentheses: isTrue("conv KOMO") means "(conv KOMO)".
+std::string withParentheses(const std::string& text);
+
 /// True when the fact's tuple has a variable or wildcard and so is a pattern.
 bool isPattern(const std::vector<std::string>& tuple);
 

@@ -38,7 +38,7 @@ struct Control : relact::ActivityS {
     relact::Robot& r = robot();
     const relact::KinematicModel& m = r.model();
     mode_ = symbols[1];
-    tol_ = positive("tol", 0.01);
+    tol_ = positiveParam("tol", 0.01);
     std::vector<double> pd = params.array("PD").value_or(std::vector<double>{1, 1, 1, 10});
     if (params.has("PD") && !params.array("PD"))
       throw relact::ActivityException(
@@ -55,9 +55,9 @@ struct Control : relact::ActivityS {
     kd_ = 2.0 * pd[1] / lambda;
     maxVel_ = pd[2];
     maxAcc_ = pd[3];
-    stuckTime_ = positive("stuck_time", 1.0);
-    maxLead_ = positive("max_lead", 0.2);
-    damping_ = positive("dls_damping", 0.05);
+    stuckTime_ = positiveParam("stuck_time", 1.0);
+    maxLead_ = positiveParam("max_lead", 0.2);
+    damping_ = positiveParam("dls_damping", 0.05);
 
     if (mode_ == "pos") {
       if (symbols.size() < 3 || symbols.size() > 4)
@@ -168,17 +168,6 @@ struct Control : relact::ActivityS {
       return (target() - m.framePose(data_, frame_).translation()).norm();
     }
     return (qTarget_ - q).cwiseAbs().maxCoeff();
-  }
-
-  double positive(const char* key, double fallback) const {
-    if (params.has(key) && !params.number(key))
-      throw relact::ActivityException("Control: parameter " + std::string(key) +
-                                      " must be a number");
-    const double v = params.numberOr(key, fallback);
-    if (!(v > 0) || !std::isfinite(v))
-      throw relact::ActivityException("Control: parameter " + std::string(key) +
-                                      " must be a number > 0, got " + fmt(v));
-    return v;
   }
 
   Eigen::Vector3d vector3(const char* key, const Eigen::Vector3d& fallback) const {

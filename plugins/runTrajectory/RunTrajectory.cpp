@@ -34,9 +34,9 @@ double maxAbsDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::Ind
 struct RunTrajectory : relact::ActivityS {
   void configure() override {
     file_ = params.stringOr("file", "trajectory.dat");
-    startTol_ = positive("start_tol", 0.05);
-    trackTol_ = positive("track_tol", 0.1);
-    settleTime_ = positive("settle_time", 2.0);
+    startTol_ = positiveParam("start_tol", 0.05);
+    trackTol_ = positiveParam("track_tol", 0.1);
+    settleTime_ = positiveParam("settle_time", 2.0);
     backoff_ = params.numberOr("backoff", 0.3);
     if ((params.has("backoff") && !params.number("backoff")) || !(backoff_ >= 0) ||
         !std::isfinite(backoff_))
@@ -106,17 +106,6 @@ struct RunTrajectory : relact::ActivityS {
   }
 
  private:
-  double positive(const char* key, double fallback) const {
-    if (params.has(key) && !params.number(key))
-      throw relact::ActivityException("runTrajectory: parameter " + std::string(key) +
-                                      " must be a number");
-    const double v = params.numberOr(key, fallback);
-    if (!(v > 0) || !std::isfinite(v))
-      throw relact::ActivityException("runTrajectory: parameter " + std::string(key) +
-                                      " must be a number > 0, got " + fmt(v));
-    return v;
-  }
-
   std::string file_, path_;
   double startTol_ = 0.05, trackTol_ = 0.1, settleTime_ = 2.0, backoff_ = 0.3;
   double lastGoodTime_ = 0.0;

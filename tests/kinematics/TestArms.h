@@ -107,4 +107,25 @@ inline Eigen::VectorXd randomConfiguration(const KinematicModel& m, std::mt19937
   return q;
 }
 
+/// The scene of SPEC §8: a table, the target objA resting on it, and an obstacle box between
+/// the arm and objA.
+inline std::vector<ObjectInfo> referenceScene() {
+  auto box = [](const char* name, Eigen::Vector3d size, Eigen::Vector3d pos) {
+    ObjectInfo o;
+    o.name = name;
+    o.shape.type = ShapeType::Box;
+    o.shape.size = size;
+    o.pose.translation() = pos;
+    return o;
+  };
+  ObjectInfo objA;
+  objA.name = "objA";
+  objA.shape.type = ShapeType::Sphere;
+  objA.shape.radius = 0.03;
+  objA.pose.translation() = Eigen::Vector3d(0.55, 0.25, 0.055);
+  objA.fixed = false;
+  return {box("table", {1.2, 0.8, 0.05}, {0.5, 0, 0}), objA,
+          box("obstacle", {0.05, 0.3, 0.3}, {0.5, 0, 0.175})};
+}
+
 }  // namespace relact::testarms

@@ -22,26 +22,6 @@ namespace {
 
 const std::string kConfigs = KOMO_CONFIG_DIR;
 
-ObjectInfo box(const std::string& name, Eigen::Vector3d size, Eigen::Vector3d pos) {
-  ObjectInfo o;
-  o.name = name;
-  o.shape.type = ShapeType::Box;
-  o.shape.size = size;
-  o.pose.translation() = pos;
-  return o;
-}
-
-std::vector<ObjectInfo> referenceScene() {
-  ObjectInfo objA;
-  objA.name = "objA";
-  objA.shape.type = ShapeType::Sphere;
-  objA.shape.radius = 0.03;
-  objA.pose.translation() = Eigen::Vector3d(0.55, 0.25, 0.055);
-  objA.fixed = false;
-  return {box("table", {1.2, 0.8, 0.05}, {0.5, 0, 0}), objA,
-          box("obstacle", {0.05, 0.3, 0.3}, {0.5, 0, 0.175})};
-}
-
 Eigen::VectorXd startConfiguration() {
   Eigen::VectorXd q0(7);
   q0 << 0, -0.4, 0, -2.0, 0, 1.6, 0.8;
@@ -88,7 +68,7 @@ double referenceCost(const KinematicModel& m, const Eigen::MatrixXd& traj, doubl
 struct Solved {
   KinematicModel model = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");
-  std::vector<ObjectInfo> scene = referenceScene();
+  std::vector<ObjectInfo> scene = testarms::referenceScene();
   Problem problem{specs, model, startConfiguration(), scene};
   Result result = solve(problem, specs.solver);
 };
@@ -172,7 +152,7 @@ TEST_CASE("straight joint-space interpolation hits the obstacle; KOMO avoids it,
 TEST_CASE("an unreachable target is rejected") {
   KinematicModel m = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/unreachable.yaml");
-  Problem p(specs, m, startConfiguration(), referenceScene());
+  Problem p(specs, m, startConfiguration(), testarms::referenceScene());
   Result r = solve(p, specs.solver);
   const std::string reason = rejectionReason(p, specs.solver, r);
   CHECK(reason.find("target missed") != std::string::npos);
@@ -200,10 +180,10 @@ TEST_CASE("k = 1 (velocities) plans too") {
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");
   specs.k = 1;
   specs.T = 40;
-  Problem p(specs, m, startConfiguration(), referenceScene());
+  Problem p(specs, m, startConfiguration(), testarms::referenceScene());
   Result r = solve(p, specs.solver);
   CHECK(rejectionReason(p, specs.solver, r) == "");
-  CHECK(smallestDistance(m, r.trajectory, referenceScene()[2]) >= 0.03 - 1e-3);
+  CHECK(smallestDistance(m, r.trajectory, testarms::referenceScene()[2]) >= 0.03 - 1e-3);
 }
 
 TEST_CASE("broken specs name the file, the key and the line") {
@@ -243,14 +223,14 @@ TEST_CASE("specs naming an unknown frame or object are rejected with the key") {
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");
   specs.reach[0].frame = "gripper";
   try {
-    Problem p(specs, m, startConfiguration(), referenceScene());
+    Problem p(specs, m, startConfiguration(), testarms::referenceScene());
     FAIL("accepted an unknown frame");
   } catch (const SpecsError& e) {
     CHECK(e.key() == "objectives[0].frame");
   }
   specs = loadSpecs(kConfigs + "/reach_objA.yaml");
   specs.reach[0].targetObject = "objB";
-  CHECK_THROWS_AS(Problem(specs, m, startConfiguration(), referenceScene()), SpecsError);
+  CHECK_THROWS_AS(Problem(specs, m, startConfiguration(), testarms::referenceScene()), SpecsError);
 }
 
 TEST_CASE("the trajectory file has the documented format at full precision") {

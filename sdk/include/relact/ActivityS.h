@@ -1,7 +1,9 @@
 #pragma once
 // The base class for new activities (thesis Appendix A.2): state changes that the relational
 // state follows, and helpers to set, remove and query facts and to reach the world.
+#include <cmath>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,20 @@ struct ActivityS : Activity {
     auto out = context().query(pattern, &error);
     check(error);
     return out;
+  }
+
+  /// The number parameter `key` (fallback when absent); throws an ActivityException naming the
+  /// activity and the key when it is not a finite number > 0.
+  double positiveParam(const std::string& key, double fallback) const {
+    if (params.has(key) && !params.number(key))
+      throw ActivityException(name() + ": parameter " + key + " must be a number");
+    const double v = params.numberOr(key, fallback);
+    if (!(v > 0) || !std::isfinite(v)) {
+      std::ostringstream out;
+      out << name() << ": parameter " << key << " must be a number > 0, got " << v;
+      throw ActivityException(out.str());
+    }
+    return v;
   }
 
   bool hasWorld() { return context().world() != nullptr; }
