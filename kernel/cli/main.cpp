@@ -6,6 +6,8 @@
 
 #include "cli/Commands.h"
 #include "cli/CommandLine.h"
+#include "cli/NewActivityCommand.h"
+#include "cli/ShellCommand.h"
 
 namespace {
 
@@ -15,6 +17,9 @@ const char* kUsage =
     "                           [--final-state FILE] [--plugin-path DIR]... [--out DIR] [--quiet]\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
+    "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--plugin-path DIR]... [--out DIR]\n"
+    "                                                      run it and type facts (type 'help')\n"
+    "  relact new-activity NAME [--threaded] [--dir DIR]   a new plugin folder from the template\n"
     "exit codes: 0 goal reached (or nothing left to do); 1 a fail fact or timeout;\n"
     "            2 invalid input; 130 interrupted\n";
 
@@ -28,11 +33,13 @@ int main(int argc, char** argv) {
   }
   try {
     CommandLine cl = parseCommandLine(
-        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out"},
-        {"quiet"});
+        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir"},
+        {"quiet", "threaded"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "plugins") return pluginsCommand(cl);
+    if (cl.command == "shell") return shellCommand(cl);
+    if (cl.command == "new-activity") return newActivityCommand(cl);
     throw UsageError("unknown command '" + cl.command + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "relact: %s\n%s", e.what(), kUsage);

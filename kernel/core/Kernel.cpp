@@ -37,6 +37,7 @@ const char* toString(RunOutcome outcome) {
     case RunOutcome::Timeout: return "timeout";
     case RunOutcome::Quiescent: return "nothing left to do";
     case RunOutcome::Interrupted: return "interrupted";
+    case RunOutcome::Stopped: return "stopped";
   }
   return "?";
 }
@@ -287,7 +288,7 @@ void Kernel::handleInterrupts() {
   settle();
 }
 
-RunResult Kernel::run(double timeout) {
+RunResult Kernel::run(double timeout, bool untilStopped) {
   RunResult result;
   auto pendingEvents = [this] {
     return std::find(eventFired_.begin(), eventFired_.end(), false) != eventFired_.end();
@@ -296,6 +297,10 @@ RunResult Kernel::run(double timeout) {
     handleInterrupts();
     if (quitRequested_) {
       result = {RunOutcome::Interrupted, "interrupted twice", time()};
+      break;
+    }
+    if (stopRequested_.exchange(false)) {
+      result = {RunOutcome::Stopped, "stop requested", time()};
       break;
     }
     if (goalSeen_) {
@@ -310,7 +315,7 @@ RunResult Kernel::run(double timeout) {
       result = {RunOutcome::Timeout, "no goal after " + std::to_string(timeout) + " s", time()};
       break;
     }
-    if (!scenario_.goal && hosts_.empty() && !pendingEvents() && !changedThisTick_ &&
+    if (!untilStopped && !scenario_.goal && hosts_.empty() && !pendingEvents() && !changedThisTick_ &&
         tickCount_ > 0) {
       result = {RunOutcome::Quiescent, "no activity, event or change left", time()};
       break;

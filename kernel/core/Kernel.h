@@ -40,7 +40,7 @@ struct FactEvent {
 };
 using FactListener = std::function<void(const FactEvent&)>;
 
-enum class RunOutcome { Goal, Fail, Timeout, Quiescent, Interrupted };
+enum class RunOutcome { Goal, Fail, Timeout, Quiescent, Interrupted, Stopped };
 
 struct RunResult {
   RunOutcome outcome = RunOutcome::Timeout;
@@ -77,7 +77,11 @@ class Kernel {
   void tick();
   /// Ticks until the goal or a fail fact appears, the timeout passes, nothing is left to do
   /// (no goal, no activity, no pending event), or a second interrupt comes within 2 s.
-  RunResult run(double timeout);
+  /// With untilStopped, "nothing left to do" does not end the run (a shell or a script keeps
+  /// the kernel alive and adds facts later); timeout <= 0 means no timeout.
+  RunResult run(double timeout, bool untilStopped = false);
+  /// Makes run() return at the next tick boundary with RunOutcome::Stopped. Safe from any thread.
+  void requestStop() { stopRequested_.store(true); }
   /// What SIGINT does: calls interruptHandler(signum) of every live activity. Async-signal-safe:
   /// only counts the request; the kernel thread handles it at the next tick.
   void requestInterrupt() { interruptRequests_.fetch_add(1); }
@@ -124,6 +128,7 @@ class Kernel {
   std::uint64_t tickCount_ = 0;
   TickStatistics stats_;
   std::atomic<int> interruptRequests_{0};
+  std::atomic<bool> stopRequested_{false};
   double lastInterruptWall_ = -1e9;
   double wallStart_ = 0.0;
   bool quitRequested_ = false;
