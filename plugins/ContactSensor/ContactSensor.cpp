@@ -1,0 +1,68 @@
+// ContactSensor (SPEC §7, thesis §4.2): a sensor stub that reports the world's robot-object
+// contacts as facts (docs/sensors.md).
+//   (ContactSensor){ links="link6 link7" objects="objA" }
+// While its fact holds: (contact LINK OBJ) while World::contacts() reports that link touching
+// that object; the fact goes when the contact ends, and all of them go with the sensor's fact.
+// `links` and `objects` (names separated by spaces or commas) restrict what is reported;
+// default: every link and every object. ERROR: a bad parameter, no world or no robot.
+#include <relact/sdk.h>
+
+#include <algorithm>
+#include <set>
+
+#include "ContactParams.h"
+
+struct ContactSensor : relact::ActivityS {
+  void configure() override {
+    std::vector<std::string> objects;
+    for (const auto& o : world().objects()) objects.push_back(o.name);
+    params_ = relact::internal::readContactParams(*this, robot().model().linkNames(), objects);
+    adoptExistingFacts();
+  }
+
+  void activitySpinnerStep(double) override {
+    if (statenum != relact::RUNNING) return;
+    std::set<std::string> now;
+    for (const auto& c : world().contacts())
+      if (reports(c)) now.insert("(contact " + c.bodyA + " " + c.bodyB + ")");
+    for (const auto& tuple : asserted_)
+      if (!now.count(tuple)) removeFact(tuple);
+    for (const auto& tuple : now)
+      if (!asserted_.count(tuple)) setFact(tuple);
+    asserted_ = std::move(now);
+  }
+
+  ~ContactSensor() override {
+    // The kernel lets a destructor remove what its activity asserted; nothing may escape here.
+    try {
+      for (const auto& tuple : asserted_) removeFact(tuple);
+    } catch (const std::exception& e) {
+      log(name() + ": could not remove its facts: " + e.what(), relact::LogLevel::Warning);
+    }
+  }
+
+ private:
+  /// The sensor owns the contact facts of the links and objects it watches: after a hot reload
+  /// (or a fact written by hand) it takes over what is there, so that it removes what ends.
+  void adoptExistingFacts() {
+    for (const auto& link : params_.links)
+      for (const auto& object : params_.objects) {
+        const std::string tuple = "(contact " + link + " " + object + ")";
+        if (isTrue(tuple)) asserted_.insert(tuple);
+      }
+  }
+
+  /// Link-object contacts that pass the filters; object-object contacts are not the robot's.
+  bool reports(const relact::ContactInfo& c) const {
+    return contains(params_.links, c.bodyA) && contains(params_.objects, c.bodyB);
+  }
+
+  static bool contains(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  }
+
+  relact::internal::ContactParams params_;
+  std::set<std::string> asserted_;
+};
+
+RELACT_REGISTER_ACTIVITY(ContactSensor, "ContactSensor")

@@ -1,0 +1,130 @@
+// ObjectDetector (SPEC §7, thesis §4.2): a sensor stub that reports the world's ground truth as
+// facts, with Gaussian noise on the positions (docs/sensors.md).
+//   (ObjectDetector){ rate=10 noise=0.002 seed=1 objects="objA table" on_tol=0.01 }
+// While its fact holds: (object X) for every detected object, (pose X){ pos=[x,y,z] } updated
+// `rate` times a second, (on X Y) while X rests on Y (from the true poses, so that the noise
+// does not make it flicker). Removing the fact removes them. ERROR: a bad parameter, or no world.
+#include <relact/sdk.h>
+
+#include <algorithm>
+#include <charconv>
+#include <random>
+#include <set>
+
+#include "DetectorParams.h"
+#include "Resting.h"
+
+namespace {
+
+/// Shortest text that reads back to the same double, so that the fact holds the exact value.
+std::string exact(double x) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(x);
+}
+
+std::string vectorText(const Eigen::Vector3d& v) {
+  return "[" + exact(v.x()) + "," + exact(v.y()) + "," + exact(v.z()) + "]";
+}
+
+}  // namespace
+
+struct ObjectDetector : relact::ActivityS {
+  void configure() override {
+    std::vector<std::string> names;
+    for (const auto& o : world().objects()) names.push_back(o.name);
+    params_ = relact::internal::readDetectorParams(*this, names);
+    random_.seed(params_.seed);
+    adoptExistingFacts();
+  }
+
+  void activitySpinnerStep(double) override {
+    if (statenum != relact::RUNNING || activityTime < nextUpdate_ - 1e-9) return;
+    const double period = 1.0 / params_.rate;
+    while (nextUpdate_ <= activityTime + 1e-9) nextUpdate_ += period;
+    update();
+  }
+
+  ~ObjectDetector() override {
+    // The kernel lets a destructor remove what its activity asserted; nothing may escape here.
+    try {
+      for (const auto& tuple : asserted_) removeFact(tuple);
+    } catch (const std::exception& e) {
+      log(name() + ": could not remove its facts: " + e.what(), relact::LogLevel::Warning);
+    }
+  }
+
+ private:
+  /// The detector owns the facts about the objects it detects: after a hot reload (or a fact
+  /// written by hand) it takes over what is there, so that it also removes what ends.
+  void adoptExistingFacts() {
+    for (const auto& o : params_.objects) {
+      for (const char* predicate : {"object", "pose"}) {
+        const std::string tuple = "(" + std::string(predicate) + " " + o + ")";
+        if (isTrue(tuple)) asserted_.insert(tuple);
+      }
+      for (const auto& other : params_.objects) {
+        const std::string tuple = "(on " + o + " " + other + ")";
+        if (isTrue(tuple)) {
+          asserted_.insert(tuple);
+          on_.insert(tuple);
+        }
+      }
+    }
+  }
+
+  void update() {
+    std::vector<relact::ObjectInfo> seen;
+    for (const auto& o : world().objects())
+      if (detects(o.name)) seen.push_back(o);
+    for (const auto& o : seen) {
+      assertFact("(object " + o.name + ")", "");
+      assertFact("(pose " + o.name + ")", "{ pos=" + vectorText(noisy(o)) + " }");
+    }
+    updateOn(seen);
+  }
+
+  void updateOn(const std::vector<relact::ObjectInfo>& seen) {
+    std::set<std::string> now;
+    for (const auto& x : seen)
+      for (const auto& y : seen)
+        if (x.name != y.name && relact::internal::restsOn(x, y, params_.onTolerance))
+          now.insert("(on " + x.name + " " + y.name + ")");
+    for (const auto& tuple : on_)
+      if (!now.count(tuple)) retractFact(tuple);
+    for (const auto& tuple : now) assertFact(tuple, "");
+    on_ = std::move(now);
+  }
+
+  Eigen::Vector3d noisy(const relact::ObjectInfo& o) {
+    Eigen::Vector3d p = o.pose.translation();
+    // Three draws per object and update whatever the noise, so that the sequence depends on
+    // the seed and the objects only.
+    for (int i = 0; i < 3; ++i) p[i] += params_.noise * gaussian_(random_);
+    return p;
+  }
+
+  bool detects(const std::string& object) const {
+    return std::find(params_.objects.begin(), params_.objects.end(), object) !=
+           params_.objects.end();
+  }
+
+  void assertFact(const std::string& tuple, const std::string& parameters) {
+    setFact(parameters.empty() ? tuple : tuple + parameters);
+    asserted_.insert(tuple);
+  }
+
+  void retractFact(const std::string& tuple) {
+    removeFact(tuple);
+    asserted_.erase(tuple);
+  }
+
+  relact::internal::DetectorParams params_;
+  std::mt19937_64 random_;
+  std::normal_distribution<double> gaussian_{0.0, 1.0};
+  double nextUpdate_ = 0.0;
+  std::set<std::string> asserted_;
+  std::set<std::string> on_;
+};
+
+RELACT_REGISTER_ACTIVITY(ObjectDetector, "ObjectDetector")
