@@ -21,8 +21,10 @@ def plan(s, request):
     """Runs KOMO to its end; returns its final state fact."""
     s.fact(request)
     state = s.waitForActivity("(KOMO)")
+    ex.report(s, state)
     if state and state.startswith("(running KOMO)"):
         state = s.waitForActivity("(KOMO)")
+        ex.report(s, state)
     finish(s, "(KOMO)")
     return state or ""
 
@@ -31,8 +33,10 @@ def execute(s, request):
     """Runs runTrajectory to its end; returns its final state fact."""
     s.fact(request)
     state = s.waitForActivity(ex.EXECUTE)
+    ex.report(s, state)
     if state and state.startswith("(running runTrajectory)"):
         state = s.waitForActivity(ex.EXECUTE)
+        ex.report(s, state)
     return state or ""
 
 
@@ -60,7 +64,7 @@ def runKOMOTrajectory(s, wanted, max_replans=3, settle=1.0):
             return ex.Outcome(ex.GAVE_UP, state, replans)
         if state.startswith("(moveerr runTrajectory)"):
             s.sleep(settle)  # the arm backs off and comes to rest before KOMO plans from there
-        print(f"KOMO wird erneut ausgefuehrt ({state})", flush=True)
+        print("KOMO wird erneut ausgefuehrt", flush=True)
         replans += 1
 
 

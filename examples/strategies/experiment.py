@@ -45,6 +45,11 @@ class Requests:
     first_execute: str = None   # a runTrajectory fact the scenario starts before any plan
 
 
+def report(session, state):
+    """Prints a state the strategy saw, at its kernel time."""
+    print(f"{session.time():8.3f}  {state}", flush=True)
+
+
 def requests(session):
     """The facts the scenario's own strategy starts with: its KOMO request (else DEFAULT_PLAN)
     and, as in missing_trajectory.yaml, a runTrajectory started before anything was planned."""

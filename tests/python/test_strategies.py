@@ -4,6 +4,7 @@ import importlib
 import os
 import subprocess
 import sys
+import threading
 
 import harness
 from harness import TempDirTest, added, experiment, in_order
@@ -127,6 +128,41 @@ class Algorithm53Test(TempDirTest):
                 self.assertTrue(any(f.startswith(error) for f in state), state)
                 self.assertEqual(facts.count("(running KOMO)"), 0 if "trajectory" in variant
                                  else 1)
+
+
+class InterruptedStrategyTest(TempDirTest):
+    """interrupt.yaml's slow plan, interrupted (as by Ctrl+C) by another thread while KOMO
+    plans: 5.1 and 5.2 report it, 5.3 cannot."""
+
+    def interrupted(self, algorithm):
+        module = importlib.import_module(f"algorithm_5_{algorithm}")
+        with relact.open(experiment("interrupt"), rules=module.RULES, facts=False, out=self.out,
+                         quiet=True) as s:
+            def interrupt_while_komo_plans():
+                while (s.activityState("(KOMO)") or "").startswith("(running KOMO)") is False:
+                    threading.Event().wait(0.001)
+                s.interrupt()
+            t = threading.Thread(target=interrupt_while_komo_plans)
+            t.start()
+            try:
+                outcome = module.run(s, ex.requests(s))
+            except relact.Timeout as e:
+                outcome = e
+            t.join()
+            return outcome, added(s), s.state()
+
+    def test_5_1_and_5_2_report_the_interruption(self):
+        for algorithm in (1, 2):
+            with self.subTest(algorithm=algorithm):
+                outcome, facts, _ = self.interrupted(algorithm)
+                self.assertEqual(outcome.name, ex.INTERRUPTED, outcome)
+                self.assertTrue(outcome.fact.startswith("(abort KOMO)"), outcome.fact)
+                self.assertNotIn("(conv KOMO)", facts)
+
+    def test_5_3_waits_until_the_timeout(self):
+        outcome, _, state = self.interrupted(3)
+        self.assertIsInstance(outcome, relact.Timeout)
+        self.assertIn("(abort KOMO)", state)
 
 
 class CommandLineTest(TempDirTest):
