@@ -49,3 +49,7 @@ if(RELACT_BUILD_TESTS)
     set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${python_test_env}")
   endforeach()
 endif()
+
+# Installed as in the build tree: lib/python/relact/ next to lib/relact/plugins/.
+install(TARGETS relact_python LIBRARY DESTINATION lib/python/relact)
+install(FILES ${relact_python_sources} DESTINATION lib/python/relact)

@@ -106,7 +106,6 @@ class ScriptSession {
   void requireOpenLocked() const;
 
   SessionOptions options_;
-  Kernel kernel_;
   Scenario scenario_;
   bool lockstep_ = true;
   double scenarioTimeout_ = 0;
@@ -124,6 +123,8 @@ class ScriptSession {
   bool closing_ = false;
   bool closed_ = false;
   std::string failure_;
+  // After the members its listener uses, so that they outlive it; before the thread that ticks it.
+  Kernel kernel_;
   std::thread thread_;
 };
 

@@ -101,7 +101,8 @@ class SessionTest(TempDirTest):
                 s.fact("(released)")
             t = threading.Thread(target=release)
             t.start()
-            self.assertEqual(s.waitFor("(released)", timeout=1e6), "(released)")
+            # 1000 simulated seconds of a kernel without a world: a blink, unless the GIL is held
+            self.assertEqual(s.waitFor("(released)", timeout=1000), "(released)")
             t.join()
             self.assertGreaterEqual(s.time(), 1.0)
 
@@ -111,8 +112,11 @@ class SessionTest(TempDirTest):
             s.fact("(Timer a){ duration=0.1 }")
             self.assertEqual(s.waitFor("(conv Timer a)"), "(conv Timer a)")
             t = s.time()
-            while s.time() == t:  # no wait: the kernel ticks on its own
+            for _ in range(1000):  # no wait: the kernel ticks on its own
+                if s.time() > t:
+                    break
                 threading.Event().wait(0.01)
+            self.assertGreater(s.time(), t)
 
     def test_snake_case_names_are_the_thesis_names(self):
         S = relact.Session
