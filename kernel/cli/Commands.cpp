@@ -26,6 +26,10 @@ extern "C" void onInterrupt(int) {
   if (g_kernel) g_kernel->requestInterrupt();
 }
 
+extern "C" void onHangup(int) {
+  if (g_kernel) g_kernel->requestReloadAll();
+}
+
 void installInterruptHandler(Kernel& kernel) {
   g_kernel = &kernel;
   struct sigaction action {};
@@ -33,6 +37,8 @@ void installInterruptHandler(Kernel& kernel) {
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
+  action.sa_handler = onHangup;
+  sigaction(SIGHUP, &action, nullptr);
 }
 
 std::string scenarioArgument(const CommandLine& cl) {
@@ -63,6 +69,7 @@ KernelOptions kernelOptions(const CommandLine& cl) {
   KernelOptions o;
   o.pluginFolders = cl.values("plugin-path");
   o.outputDir = cl.value("out", ".");
+  o.watchPlugins = !cl.hasSwitch("no-watch");
   return o;
 }
 

@@ -15,6 +15,8 @@ const char* kUsage =
     "usage:\n"
     "  relact run SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
     "                           [--final-state FILE] [--plugin-path DIR]... [--out DIR] [--quiet]\n"
+    "                           [--no-watch]   (default: reload a plugin when its file changes;\n"
+    "                                           SIGHUP reloads every plugin)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
     "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--plugin-path DIR]... [--out DIR]\n"
@@ -34,7 +36,7 @@ int main(int argc, char** argv) {
   try {
     CommandLine cl = parseCommandLine(
         argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir"},
-        {"quiet", "threaded"});
+        {"quiet", "threaded", "no-watch"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "plugins") return pluginsCommand(cl);

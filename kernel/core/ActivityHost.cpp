@@ -38,7 +38,7 @@ void ActivityHost::start() {
 }
 
 void ActivityHost::step(double dt) {
-  if (!instance_ || failed_) return;
+  if (!instance_ || failed_ || suspended_) return;
   Outcome outcome = instance_->step(dt);
   if (!outcome.ok) fail(outcome, "activitySpinnerStep");
 }
@@ -50,6 +50,17 @@ void ActivityHost::interrupt(int signum) {
 }
 
 bool ActivityHost::workerRunning() const { return instance_ && instance_->workerRunning(); }
+
+bool ActivityHost::suspendForReload() {
+  suspended_ = true;
+  return !instance_ || instance_->stopWorker(0.0);
+}
+
+void ActivityHost::markError(const std::string& message) {
+  failed_ = true;
+  services_.logger->error(key_, message);
+  setKernelState(ERROR, message);
+}
 
 bool ActivityHost::stop(double timeoutSeconds) {
   detached_ = true;

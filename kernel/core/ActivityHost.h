@@ -41,6 +41,12 @@ class ActivityHost final : public ActivityContext {
   bool tryDestroy(double timeoutSeconds);
   bool workerRunning() const;
   bool failed() const { return failed_; }
+  /// Hot reload: no more steps; asks the worker to stop without waiting. True when the
+  /// instance can be destroyed now (no worker, or it has finished).
+  bool suspendForReload();
+  bool suspended() const { return suspended_; }
+  /// The activity cannot go on (a worker that ignores a stop request): ERROR, no more steps.
+  void markError(const std::string& message);
   /// Wall seconds the lockstep clock has waited for this activity's worker.
   double lockstepWait = 0.0;
 
@@ -75,6 +81,7 @@ class ActivityHost final : public ActivityContext {
   std::vector<std::string> stateTuple_;
   std::atomic<bool> detached_{false};
   bool failed_ = false;
+  bool suspended_ = false;
 };
 
 /// The state fact for an activity's tuple: (conv Control pos endeff objA), (s243 X).

@@ -5,6 +5,8 @@ add_library(relact_kernel STATIC
   Logger.cpp
   PluginLibrary.cpp
   PluginLoader.cpp
+  PluginReloader.cpp
+  KernelReload.cpp
   Scenario.cpp
   SharedState.cpp
   YamlReader.cpp)

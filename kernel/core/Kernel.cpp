@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "common/InputError.h"
+#include "core/WallClock.h"
 #include "relational/FactParser.h"
 #include "world/SimWorld.h"
 #include "world/WorldSpec.h"
@@ -15,11 +16,6 @@ namespace relact::internal {
 namespace fs = std::filesystem;
 
 namespace {
-
-double wallSeconds() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 std::string defaultCacheDir() {
   static std::atomic<int> counter{0};
@@ -45,7 +41,8 @@ const char* toString(RunOutcome outcome) {
 Kernel::Kernel(KernelOptions options)
     : options_(std::move(options)),
       logger_([this] { return time_.load(); }),
-      loader_(options_.cacheDir.empty() ? defaultCacheDir() : options_.cacheDir) {
+      loader_(options_.cacheDir.empty() ? defaultCacheDir() : options_.cacheDir),
+      reloader_(loader_, options_.reloadDebounce) {
   logger_.setStream(options_.logStream);
 }
 
@@ -92,6 +89,11 @@ void Kernel::load(const Scenario& scenario) {
     }
   }
   for (const PluginError& e : refusals_) logger_.warning("plugins", e.what());
+  if (options_.watchPlugins) {
+    std::vector<std::string> files;
+    for (const auto& [file, types] : loader_.files()) files.push_back(file);
+    for (const std::string& problem : reloader_.watch(files)) logger_.warning("plugins", problem);
+  }
   chainer_ = std::make_unique<ForwardChainer>(scenario_.rules, scenario_.kernel.maxChainIterations);
   eventFired_.assign(scenario_.events.size(), false);
   eventArmedAt_.assign(scenario_.events.size(), -1.0);
@@ -114,6 +116,7 @@ void Kernel::tick() {
   changedThisTick_ = false;
   handleInterrupts();
   if (quitRequested_) return;
+  handleReloads();
   waitForWorkersInLockstep();
   advanceClock();
   if (simulation_) simulation_->advanceTo(time_.load());

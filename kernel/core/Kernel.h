@@ -11,6 +11,7 @@
 #include "core/ActivityHost.h"
 #include "core/Logger.h"
 #include "core/PluginLoader.h"
+#include "core/PluginReloader.h"
 #include "core/Scenario.h"
 #include "core/SharedState.h"
 #include "core/TickStatistics.h"
@@ -30,6 +31,10 @@ struct KernelOptions {
   std::string cacheDir;
   /// How long a worker may take to stop when its activity is removed, in wall seconds.
   double workerStopTimeout = 2.0;
+  /// Reload a plugin when its file changes on disk (inotify on the plugin folders).
+  bool watchPlugins = false;
+  /// How long a changed plugin file must stay quiet before it is loaded, in wall seconds.
+  double reloadDebounce = 0.3;
   std::FILE* logStream = stderr;
 };
 
@@ -85,6 +90,20 @@ class Kernel {
   /// What SIGINT does: calls interruptHandler(signum) of every live activity. Async-signal-safe:
   /// only counts the request; the kernel thread handles it at the next tick.
   void requestInterrupt() { interruptRequests_.fetch_add(1); }
+  /// Hot reload (SPEC §5) of the plugin that provides activity type `name`, or whose file has
+  /// the stem or path `name`. The new build is loaded off the kernel thread and swapped in at a
+  /// tick boundary; a refused build leaves the old one running and adds
+  /// (error plugin STEM){ msg="..." }. Safe from any thread.
+  void requestReload(const std::string& name);
+  /// What SIGHUP does: reload every loaded plugin file. Async-signal-safe.
+  void requestReloadAll() { reloadAllRequests_.fetch_add(1); }
+  /// Plugin builds swapped in so far.
+  std::uint64_t reloads() const { return reloads_.load(); }
+  /// True while a requested or detected reload has not been swapped in (or refused) yet.
+  bool reloadPending() const;
+  /// Activity types and their files; safe from any thread.
+  std::vector<ActivityType> pluginTypes() const { return loader_.types(); }
+
   /// Destroys every activity (destructors run), in reverse order of start.
   void shutdown();
 
@@ -106,6 +125,12 @@ class Kernel {
   void handleInterrupts();
   void waitForWorkersInLockstep();
   void retryZombies();
+  void handleReloads();
+  std::string reloadTarget(const std::string& name) const;
+  void applyReload(PreparedReload& prepared);
+  void refuseReload(const std::string& file, const std::string& reason);
+  void finishRestarts();
+  void restart(const std::string& key);
   bool matchesAny(const Fact& fact, const std::vector<Fact>& patterns) const;
   KernelServices services();
 
@@ -121,6 +146,12 @@ class Kernel {
   std::map<std::string, std::unique_ptr<ActivityHost>> hosts_;
   std::vector<std::string> startOrder_;
   std::vector<std::unique_ptr<ActivityHost>> zombies_;
+  PluginReloader reloader_;
+  mutable std::mutex reloadMutex_;
+  std::vector<std::string> reloadRequests_;  ///< names, from any thread
+  std::atomic<int> reloadAllRequests_{0};
+  std::atomic<std::uint64_t> reloads_{0};
+  std::map<std::string, double> restarting_;  ///< activity key → wall deadline for its worker
   std::vector<FactListener> listeners_;
   std::vector<bool> eventFired_;
   std::vector<double> eventArmedAt_;

@@ -46,20 +46,34 @@ void PluginLoader::loadFile(const std::string& file) {
     if (!seen.insert(name).second)
       throw PluginError(file, "registers activity type '" + name + "' twice");
   }
+  std::lock_guard<std::mutex> lock(mutex_);
   for (const ActivityFactory* factory : library->factories())
     types_[factory->typeName] = ActivityType{factory->typeName, file, factory, library};
 }
 
 std::vector<std::string> PluginLoader::reloadFile(const std::string& file) {
-  auto library = std::make_shared<PluginLibrary>(file, cacheDir_);
+  return replace(file, prepare(file));
+}
+
+std::shared_ptr<PluginLibrary> PluginLoader::prepare(const std::string& file) const {
+  return std::make_shared<PluginLibrary>(file, cacheDir_);
+}
+
+std::vector<std::string> PluginLoader::replace(const std::string& file,
+                                               const std::shared_ptr<PluginLibrary>& library) {
   std::vector<std::string> names;
+  std::set<std::string> seen;
   for (const ActivityFactory* factory : library->factories()) {
-    auto it = types_.find(factory->typeName);
+    std::string name = factory->typeName ? factory->typeName : "";
+    auto it = types_.find(name);
     if (it != types_.end() && it->second.file != file)
-      throw PluginError(file, "provides activity type '" + std::string(factory->typeName) +
-                                  "', already loaded from " + it->second.file);
-    names.push_back(factory->typeName);
+      throw PluginError(file, "provides activity type '" + name + "', already loaded from " +
+                                  it->second.file);
+    if (!seen.insert(name).second)
+      throw PluginError(file, "registers activity type '" + name + "' twice");
+    names.push_back(name);
   }
+  std::lock_guard<std::mutex> lock(mutex_);
   for (auto it = types_.begin(); it != types_.end();)
     it = it->second.file == file ? types_.erase(it) : std::next(it);
   for (const ActivityFactory* factory : library->factories())
@@ -72,13 +86,22 @@ const ActivityType* PluginLoader::find(const std::string& name) const {
   return it == types_.end() ? nullptr : &it->second;
 }
 
+std::vector<std::string> PluginLoader::typesOf(const std::string& file) const {
+  std::vector<std::string> out;
+  for (const auto& [name, type] : types_)
+    if (type.file == file) out.push_back(name);
+  return out;
+}
+
 std::vector<ActivityType> PluginLoader::types() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   std::vector<ActivityType> out;
   for (const auto& [name, type] : types_) out.push_back(type);
   return out;
 }
 
 std::map<std::string, std::vector<std::string>> PluginLoader::files() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   std::map<std::string, std::vector<std::string>> out;
   for (const auto& [name, type] : types_) out[type.file].push_back(name);
   return out;

@@ -3,6 +3,7 @@
 // types they provide. Refused files are reported, never fatal.
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -29,14 +30,25 @@ class PluginLoader {
   /// Loads a new build of a file that is already loaded, replacing its types. Throws
   /// PluginError and keeps the old build when the new one is refused.
   std::vector<std::string> reloadFile(const std::string& file);
+  /// Loads a build without registering it (any thread): the first half of a hot reload.
+  std::shared_ptr<PluginLibrary> prepare(const std::string& file) const;
+  /// Replaces the types of `file` by those of a prepared build; returns the new type names.
+  /// Throws PluginError (and changes nothing) when the build provides a type of another file.
+  std::vector<std::string> replace(const std::string& file,
+                                   const std::shared_ptr<PluginLibrary>& library);
 
+  /// Not synchronised: for the kernel thread, which is the only writer.
   const ActivityType* find(const std::string& name) const;
+  /// The types of one file, by name.
+  std::vector<std::string> typesOf(const std::string& file) const;
+  /// A copy of the registry; safe from any thread.
   std::vector<ActivityType> types() const;
   /// Files loaded, with the types each provides.
   std::map<std::string, std::vector<std::string>> files() const;
   const std::string& cacheDir() const { return cacheDir_; }
 
  private:
+  mutable std::mutex mutex_;  ///< guards types_ against readers on other threads
   std::map<std::string, ActivityType> types_;
   std::string cacheDir_;
 };

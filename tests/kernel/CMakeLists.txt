@@ -8,6 +8,11 @@ relact_add_activity(NoFactory SOURCES plugins/NoFactory.cpp
   OUTPUT_DIRECTORY ${test_plugin_dir}/nofactory NO_INSTALL)
 relact_add_activity(WrongAbi SOURCES plugins/WrongAbi.cpp
   OUTPUT_DIRECTORY ${test_plugin_dir}/wrongabi NO_INSTALL)
+foreach(build 1 2)
+  relact_add_activity(VersionedV${build} SOURCES plugins/Versioned.cpp
+    OUTPUT_DIRECTORY ${test_plugin_dir}/versioned NO_INSTALL)
+  target_compile_definitions(VersionedV${build} PRIVATE VERSIONED_BUILD=${build})
+endforeach()
 file(MAKE_DIRECTORY ${test_plugin_dir}/notaplugin)
 file(WRITE ${test_plugin_dir}/notaplugin/README.so "this is a text file, not a shared library\n")
 
@@ -17,14 +22,18 @@ add_executable(kernel_tests
   PluginLoaderTests.cpp
   ScenarioTests.cpp
   CommandTests.cpp
+  HotReloadTests.cpp
   SdkHeaderTests.cpp
   Subprocess.cpp)
 target_link_libraries(kernel_tests PRIVATE relact::kernel relact::testing doctest::doctest)
 target_compile_definitions(kernel_tests PRIVATE
   TEST_PLUGIN_DIR="${test_plugin_dir}"
   TEST_ACTIVITIES="${test_plugin_dir}/good/TestActivities.so"
+  VERSIONED_V1="${test_plugin_dir}/versioned/VersionedV1.so"
+  VERSIONED_V2="${test_plugin_dir}/versioned/VersionedV2.so"
   RELACT_BINARY="$<TARGET_FILE:relact>"
   SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_dependencies(kernel_tests TestActivities Duplicate NoFactory WrongAbi relact)
+add_dependencies(kernel_tests TestActivities Duplicate NoFactory WrongAbi VersionedV1 VersionedV2
+  relact)
 add_test(NAME kernel COMMAND kernel_tests)
