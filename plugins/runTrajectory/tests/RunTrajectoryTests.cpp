@@ -20,14 +20,14 @@ namespace {
 
 const char* kQ0 = "[0, -0.4, 0, -2.0, 0, 1.6, 0.8]";
 
-std::string scenario(const std::string& objects = "") {
+std::string scenario(const std::string& objects = "", const std::string& q0 = kQ0) {
   std::string s =
       "kernel: { rate_hz: 100 }\n"
       "world:\n"
       "  robot:\n"
       "    urdf: robots/arm7.urdf\n"
       "    q0: " +
-      std::string(kQ0) +
+      q0 +
       "\n"
       "    frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }\n";
   if (!objects.empty()) s += "  objects:\n" + objects;
@@ -71,6 +71,27 @@ std::string smoothTrajectory(const relact::Robot& r, double delta, double durati
     s += "\n";
   }
   return s;
+}
+
+/// A fixed 10 cm box where the end effector is when joint 1 has turned by `turn` from q0.
+std::string wallInPath(double turn) {
+  Eigen::Vector3d at;
+  {
+    Harness probe(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+    const relact::Robot& r = *probe.world()->robot();
+    const auto& model = r.model();
+    auto data = model.createData();
+    Eigen::VectorXd q = r.state().q;
+    q[0] += turn;
+    model.forwardKinematics(q, data);
+    at = model.framePose(data, model.frameId("endeff")).translation();
+  }
+  char objects[256];
+  std::snprintf(objects, sizeof objects,
+                "    - { name: wall, shape: box, size: [0.1, 0.1, 0.1], pos: [%.4f, %.4f, %.4f], "
+                "fixed: true }\n",
+                at.x(), at.y(), at.z());
+  return objects;
 }
 
 std::string stateMessage(const Harness& h, const std::string& state) {
@@ -189,24 +210,7 @@ TEST_CASE("a short smooth trajectory converges with the robot near its end") {
 }
 
 TEST_CASE("a fixed box in the way is moveerr") {
-  // Where the end effector is half-way along the motion, with the same kinematics.
-  Eigen::Vector3d mid;
-  {
-    Harness probe(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
-    const relact::Robot& r = *probe.world()->robot();
-    const auto& model = r.model();
-    auto data = model.createData();
-    Eigen::VectorXd q = r.state().q;
-    q[0] += 0.6;
-    model.forwardKinematics(q, data);
-    mid = model.framePose(data, model.frameId("endeff")).translation();
-  }
-  char objects[256];
-  std::snprintf(objects, sizeof objects,
-                "    - { name: wall, shape: box, size: [0.1, 0.1, 0.1], pos: [%.4f, %.4f, %.4f], "
-                "fixed: true }\n",
-                mid.x(), mid.y(), mid.z());
-  Harness h(scenario(objects), {RUNTRAJECTORY_PLUGIN}, options());
+  Harness h(scenario(wallInPath(0.6)), {RUNTRAJECTORY_PLUGIN}, options());
   relact::Robot& r = *h.world()->robot();
   writeFile(h.outputDir() + "/trajectory.dat", smoothTrajectory(r, 1.2, 2.0, 50));
   h.fact("(runTrajectory)");
@@ -222,6 +226,33 @@ TEST_CASE("a fixed box in the way is moveerr") {
   h.runFor(1.0);
   CHECK(held[0] < q1AtError);
   CHECK((r.state().q - held).cwiseAbs().maxCoeff() < 0.05);
+}
+
+TEST_CASE("an end the arm cannot reach within settle_time is moveerr, not before") {
+  // Joint 1 starts 0.25 rad short of its upper limit and the last row puts it 8 cm past it,
+  // where the joint stop holds it: the tracking error stays below track_tol, and the end is
+  // never reached within start_tol.
+  Harness h(scenario("", "[2.72, -0.4, 0, -2.0, 0, 1.6, 0.8]"), {RUNTRAJECTORY_PLUGIN},
+            options());
+  relact::Robot& r = *h.world()->robot();
+  const double limit = r.model().upperLimits()[0];
+  REQUIRE(limit - r.state().q[0] == doctest::Approx(0.25).epsilon(0.05));
+  writeFile(h.outputDir() + "/trajectory.dat",
+            smoothTrajectory(r, limit + 0.08 - r.state().q[0], 2.0, 50));
+  h.fact("(runTrajectory){ settle_time=1 }");
+  h.tick();
+  REQUIRE(h.isTrue("(running runTrajectory)"));
+  h.runFor(2.0 + 0.9);  // the end of the file, and most of settle_time
+  CHECK(h.isTrue("(running runTrajectory)"));
+  REQUIRE(h.runUntil("(moveerr runTrajectory)", 0.3));
+  CHECK(h.time() >= 2.0 + 1.0);
+  const std::string msg = stateMessage(h, "moveerr");
+  INFO(msg);
+  CHECK(msg.find("joint joint1 still") != std::string::npos);
+  CHECK(msg.find("1 s after it") != std::string::npos);
+  CHECK(msg.find("tracking error") == std::string::npos);
+  CHECK_FALSE(h.isTrue("(conv runTrajectory)"));
+  CHECK(r.state().q[0] == doctest::Approx(limit).epsilon(0.005));
 }
 
 TEST_CASE("the reader interpolates between rows and holds the last row") {
