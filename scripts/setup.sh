@@ -24,3 +24,13 @@ fi
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${RELACT_CMAKE_ARGS:-}
 cmake --build "$build" -j"$(nproc)"
+
+# `import relact` for the python3 on PATH (docs/scripting.md): a .pth file that names the build
+# tree's lib/python, in the interpreter's site-packages, else in the user's.
+pylib="$(cd "$build" && pwd)/lib/python"
+site_dir="$(python3 -c 'import site; print(site.getsitepackages()[0])')"
+if ! { mkdir -p "$site_dir" && echo "$pylib" > "$site_dir/relact.pth"; } 2>/dev/null; then
+  site_dir="$(python3 -m site --user-site)"
+  mkdir -p "$site_dir" && echo "$pylib" > "$site_dir/relact.pth"
+fi
+echo "relact setup: python3 imports relact from $pylib ($site_dir/relact.pth)"
