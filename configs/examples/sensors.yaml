@@ -1,5 +1,6 @@
 # Both sensor stubs (docs/sensors.md): the detector sees objA resting on the table, a rule
 # swings the arm into the wall, the contact sensor reports the touch, a rule stops the arm.
+# The table is the reference experiment's (configs/experiment), clear of the arm's base.
 name: sensors
 world:
   robot:
@@ -7,7 +8,7 @@ world:
     q0: [0, -0.4, 0, -2.0, 0, 1.6, 0.8]
     frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }
   objects:
-    - { name: table, shape: box, size: [1.2, 0.8, 0.05], pos: [0.5, 0, 0], fixed: true }
+    - { name: table, shape: box, size: [0.8, 0.8, 0.05], pos: [0.7, 0, 0], fixed: true }
     - { name: objA,  shape: box, size: [0.06, 0.06, 0.06], pos: [0.6, 0.25, 0.055] }
     - { name: wall,  shape: box, size: [0.1, 0.1, 0.1], pos: [0.198, 0.108, 0.554], fixed: true }
 kernel: { rate_hz: 100, clock: lockstep, timeout: 10 }

@@ -60,6 +60,10 @@ TEST_CASE("(on X Y) holds for objects resting on the table, and only for them") 
   CHECK_FALSE(h.isTrue("(on ball table)"));  // 27 cm above it
   CHECK_FALSE(h.isTrue("(on table objA)"));
   CHECK(h.query("(on ?x ?y)").size() == 2);
+  // Settling on the table's contact did not make it flicker, nor does resting there.
+  h.runFor(2.0);
+  CHECK(additions(h, "(on objA table)") == 1);
+  CHECK(h.isTrue("(on objA table)"));
 }
 
 TEST_CASE("the detector owns the (on X Y) of its objects: a stale one written by hand goes") {

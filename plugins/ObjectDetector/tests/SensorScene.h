@@ -17,7 +17,7 @@ inline std::string scenario(const std::string& extra = "") {
          "    q0: [0, -0.4, 0, -2.0, 0, 1.6, 0.8]\n"
          "    frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }\n"
          "  objects:\n"
-         "    - { name: table, shape: box, size: [1.2, 0.8, 0.05], pos: [0.5, 0, 0], fixed: true }\n"
+         "    - { name: table, shape: box, size: [0.8, 0.8, 0.05], pos: [0.7, 0, 0], fixed: true }\n"
          "    - { name: objA,  shape: box, size: [0.06, 0.06, 0.06], pos: [0.6, 0.25, 0.055] }\n"
          "    - { name: crate, shape: box, size: [0.1, 0.1, 0.1], pos: [0.4, -0.25, 0.075], "
          "fixed: true }\n"
