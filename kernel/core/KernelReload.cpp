@@ -79,6 +79,8 @@ void Kernel::applyReload(PreparedReload& prepared) {
   for (const ActivityFactory* factory : prepared.library->factories())
     newTypes.insert(factory->typeName);
   std::vector<std::string> oldTypes = loader_.typesOf(prepared.file);
+  std::shared_ptr<PluginLibrary> oldBuild =
+      oldTypes.empty() ? nullptr : loader_.find(oldTypes.front())->library;
   std::vector<std::string> affected;
   for (const std::string& key : startOrder_) {
     const std::string& type = hosts_.at(key)->typeName();
@@ -105,6 +107,7 @@ void Kernel::applyReload(PreparedReload& prepared) {
     else
       restarting_[key] = deadline;
   }
+  if (oldBuild) reloader_.dispose(std::move(oldBuild));
 }
 
 void Kernel::finishRestarts() {

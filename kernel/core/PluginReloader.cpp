@@ -80,6 +80,15 @@ void PluginReloader::request(const std::string& file) {
   wake();
 }
 
+void PluginReloader::dispose(std::shared_ptr<PluginLibrary> library) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ensureThread();
+    disposals_.push_back(std::move(library));
+  }
+  wake();
+}
+
 std::vector<PreparedReload> PluginReloader::takeReady() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<PreparedReload> out;
@@ -116,13 +125,16 @@ void PluginReloader::loop() {
     }
     drainFileEvents();
     std::vector<std::string> todo;
+    std::vector<std::shared_ptr<PluginLibrary>> dropped;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (quit_) return;
+      dropped.swap(disposals_);
       todo.swap(requests_);
       for (const std::string& f : dueFiles()) todo.push_back(f);
       preparing_ = !todo.empty();
     }
+    dropped.clear();  // the last reference to an old build: dlclose runs here
     for (const std::string& file : todo) prepare(file);
     std::lock_guard<std::mutex> lock(mutex_);
     preparing_ = false;

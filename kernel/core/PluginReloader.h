@@ -33,6 +33,8 @@ class PluginReloader {
   std::vector<std::string> watch(const std::vector<std::string>& files);
   /// Loads a build of `file` now (no debounce). Safe from any thread.
   void request(const std::string& file);
+  /// Drops a build on the reloader thread, so that its dlclose does not pause the spinner.
+  void dispose(std::shared_ptr<PluginLibrary> library);
   /// Builds loaded (or refused) since the last call.
   std::vector<PreparedReload> takeReady();
   /// Requests and changes not yet prepared, or prepared and not yet taken.
@@ -56,6 +58,7 @@ class PluginReloader {
   mutable std::mutex mutex_;
   std::vector<std::string> requests_;
   std::vector<PreparedReload> ready_;
+  std::vector<std::shared_ptr<PluginLibrary>> disposals_;
   bool preparing_ = false;
   bool quit_ = false;
   std::thread thread_;
