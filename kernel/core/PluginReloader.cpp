@@ -98,7 +98,8 @@ std::vector<PreparedReload> PluginReloader::takeReady() {
 
 bool PluginReloader::busy() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return preparing_ || !requests_.empty() || !changedAt_.empty() || !ready_.empty();
+  return preparing_ || !requests_.empty() || !changedAt_.empty() || !ready_.empty() ||
+         !disposals_.empty();
 }
 
 void PluginReloader::wake() {
@@ -132,7 +133,7 @@ void PluginReloader::loop() {
       dropped.swap(disposals_);
       todo.swap(requests_);
       for (const std::string& f : dueFiles()) todo.push_back(f);
-      preparing_ = !todo.empty();
+      preparing_ = !todo.empty() || !dropped.empty();
     }
     dropped.clear();  // the last reference to an old build: dlclose runs here
     for (const std::string& file : todo) prepare(file);

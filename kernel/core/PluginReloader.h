@@ -37,7 +37,8 @@ class PluginReloader {
   void dispose(std::shared_ptr<PluginLibrary> library);
   /// Builds loaded (or refused) since the last call.
   std::vector<PreparedReload> takeReady();
-  /// Requests and changes not yet prepared, or prepared and not yet taken.
+  /// Requests and changes not yet prepared, prepared and not yet taken, or old builds not yet
+  /// unloaded.
   bool busy() const;
 
  private:
