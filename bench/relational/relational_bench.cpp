@@ -55,6 +55,23 @@ void operator delete[](void* p) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   operator delete(p);
 }
+// The store's large arrays are 2 MiB aligned (HugePageAllocator): count them too.
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  void* p = std::aligned_alloc(static_cast<std::size_t>(alignment),
+                               (size + static_cast<std::size_t>(alignment) - 1) /
+                                   static_cast<std::size_t>(alignment) *
+                                   static_cast<std::size_t>(alignment));
+  if (!p) throw std::bad_alloc();
+  if (counting)
+    liveBytes.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  return p;
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  operator delete(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  operator delete(p);
+}
 
 using namespace relact::internal;
 

@@ -1,5 +1,6 @@
 # The relational machine: facts, the indexed fact store, rules and forward chaining (SPEC §2, §3).
 add_library(relact_relational STATIC
+  ChangedFact.cpp
   Fact.cpp
   FactParser.cpp
   SymbolTable.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <stdexcept>
 
 namespace relact::internal {
@@ -24,7 +25,10 @@ std::size_t RelationalState::BucketKeyHash::operator()(const BucketKey& k) const
   return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
-RelationalState::RelationalState() : tuples_(SlotTuple{&slots_}), identity_(nextIdentity++) {}
+RelationalState::RelationalState()
+    : symbols_(std::make_shared<SymbolTable>()),
+      tuples_(SlotTuple{&slots_}),
+      identity_(nextIdentity++) {}
 
 RelationalState::BucketKey RelationalState::keyOf(IdSpan tuple, std::uint32_t position) {
   return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
@@ -46,11 +50,18 @@ bool RelationalState::lookupIds(const std::vector<std::string>& tuple,
                                 std::vector<SymbolId>& ids) const {
   ids.clear();
   for (const std::string& symbol : tuple) {
-    SymbolId id = symbols_.find(symbol);
+    SymbolId id = symbols_->find(symbol);
     if (id == kNoSymbol) return false;
     ids.push_back(id);
   }
   return !ids.empty();
+}
+
+RelationalState::~RelationalState() {
+  for (std::size_t slot = 0; slot < slots_.size(); ++slot) {
+    delete slots_[slot].fact.load(std::memory_order_relaxed);
+    if (slots_[slot].data != slots_[slot].inlineData) delete[] slots_[slot].data;
+  }
 }
 
 bool RelationalState::add(const Fact& fact) {
@@ -64,47 +75,70 @@ bool RelationalState::add(const Fact& fact) {
                                   fact.tupleString() + " is not a valid symbol");
   std::vector<SymbolId> ids;
   ids.reserve(fact.symbols.size());
-  for (const std::string& symbol : fact.symbols) ids.push_back(symbols_.intern(symbol));
-  Fact copy = fact;
-  copy.negated = false;
-  return insert({ids.data(), static_cast<std::uint32_t>(ids.size())}, std::move(copy));
+  for (const std::string& symbol : fact.symbols) ids.push_back(symbols_->intern(symbol));
+  return insert({ids.data(), static_cast<std::uint32_t>(ids.size())}, relact::Params(fact.params),
+                fact.value);
 }
 
 bool RelationalState::addTuple(IdSpan tuple, relact::Params params, std::optional<double> value) {
-  Fact fact;
-  fact.symbols.reserve(tuple.size);
-  for (SymbolId id : tuple) fact.symbols.push_back(symbols_.name(id));
-  fact.params = std::move(params);
-  fact.value = value;
-  return insert(tuple, std::move(fact));
+  return insert(tuple, std::move(params), value);
 }
 
-bool RelationalState::insert(IdSpan tuple, Fact&& fact) {
+Fact RelationalState::buildFact(SlotId slot) const {
+  const Slot& s = slots_[slot];
+  if (const Fact* built = s.fact.load(std::memory_order_acquire)) return *built;
+  Fact fact;
+  fact.symbols.reserve(s.arity);
+  for (std::uint32_t i = 0; i < s.arity; ++i) fact.symbols.push_back(symbols_->name(s.data[i]));
+  return fact;
+}
+
+const Fact& RelationalState::factOf(SlotId slot) const {
+  const Slot& s = slots_[slot];
+  if (const Fact* built = s.fact.load(std::memory_order_acquire)) return *built;
+  auto fact = std::make_unique<Fact>(buildFact(slot));
+  Fact* expected = nullptr;
+  if (s.fact.compare_exchange_strong(expected, fact.get(), std::memory_order_acq_rel,
+                                     std::memory_order_acquire))
+    return *fact.release();
+  return *expected;  // another reader was first
+}
+
+namespace {
+
+/// Whether a fact that has `params` and `value` (none: no Fact built, so neither) has these.
+bool sameExtras(const Fact* fact, const relact::Params& params, std::optional<double> value) {
+  if (!fact) return params.empty() && !value;
+  // A NaN value equals NaN, as in operator==(Fact, Fact).
+  bool sameValue = fact->value.has_value() == value.has_value() &&
+                   (!value || *fact->value == *value ||
+                    (std::isnan(*fact->value) && std::isnan(*value)));
+  return sameValue && fact->params == params;
+}
+
+}  // namespace
+
+bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optional<double> value) {
   if (SlotId present = tuples_.find(tuple); present != kNoSlot) {
-    Fact& old = slots_[present].fact;
-    if (old == fact) return false;
+    Fact* old = slots_[present].fact.load(std::memory_order_relaxed);
+    if (sameExtras(old, params, value)) return false;
     // Same tuple, new parameters or value: an update. Matching looks at tuples only, so the
     // rule engine's journal does not see it (it is no new activation, SPEC §3 refraction).
     snapshotPending(present);
-    old.params = std::move(fact.params);
-    old.value = fact.value;
+    Fact& fact = old ? *old : const_cast<Fact&>(factOf(present));
+    fact.params = std::move(params);
+    fact.value = value;
     recordAdd(present);
     return true;
   }
-  SlotId slot;
-  if (!freeSlots_.empty()) {
-    slot = freeSlots_.back();
-    freeSlots_.pop_back();
-  } else {
-    slot = static_cast<SlotId>(slots_.size());
-    slots_.emplace_back();
-  }
+  SlotId slot = allocateSlot(tuple);
   Slot& s = slots_[slot];
-  s.arity = tuple.size;
-  s.data.reset(new SymbolId[2 * tuple.size]);
-  std::copy(tuple.begin(), tuple.end(), s.data.get());
-  s.seq = nextSeq_++;
-  s.fact = std::move(fact);
+  if (!params.empty() || value) {
+    auto fact = std::make_unique<Fact>(buildFact(slot));
+    fact->params = std::move(params);
+    fact->value = value;
+    s.fact.store(fact.release(), std::memory_order_release);
+  }
   link(slot);
   tuples_.insert(slot);
   if (journaling_) journal_.entries.push_back({ChangeOp::Add, slot, s.arity, s.seq});
@@ -112,9 +146,37 @@ bool RelationalState::insert(IdSpan tuple, Fact&& fact) {
   return true;
 }
 
+RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {
+  SlotId slot;
+  if (!freeSlots_.empty()) {
+    slot = freeSlots_.back();
+    freeSlots_.pop_back();
+  } else {
+    if (slots_.size() >= kNoSlot) throw std::length_error("RelationalState: too many facts");
+    slot = static_cast<SlotId>(slots_.size());
+    slots_.emplace_back();
+  }
+  Slot& s = slots_[slot];
+  s.arity = tuple.size;
+  s.data = tuple.size <= kInlineArity ? s.inlineData : new SymbolId[2 * tuple.size];
+  std::copy(tuple.begin(), tuple.end(), s.data);
+  s.seq = nextSeq_++;
+  return slot;
+}
+
+void RelationalState::releaseSlot(SlotId slot) {
+  Slot& s = slots_[slot];
+  delete s.fact.exchange(nullptr, std::memory_order_relaxed);
+  if (s.data != s.inlineData) delete[] s.data;
+  s.data = nullptr;
+  s.seq = 0;
+  s.arity = 0;
+  freeSlots_.push_back(slot);
+}
+
 void RelationalState::link(SlotId slot) {
   Slot& s = slots_[slot];
-  IdSpan tuple{s.data.get(), s.arity};
+  IdSpan tuple{s.data, s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
     auto [it, isNew] = buckets_.try_emplace(keyOf(tuple, position));
     s.data[s.arity + position] = static_cast<SymbolId>(it->second.size());
@@ -129,7 +191,7 @@ void RelationalState::link(SlotId slot) {
 
 void RelationalState::unlink(SlotId slot) {
   Slot& s = slots_[slot];
-  IdSpan tuple{s.data.get(), s.arity};
+  IdSpan tuple{s.data, s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
     auto it = buckets_.find(keyOf(tuple, position));
     Bucket& b = it->second;
@@ -155,14 +217,17 @@ bool RelationalState::removeTuple(IdSpan tuple) {
   unlink(slot);
   snapshotPending(slot);
   if (recordChanges_) {
-    changes_.push_back({ChangeOp::Remove, slot, static_cast<std::uint32_t>(snapshots_.size())});
-    snapshots_.push_back(std::move(s.fact));
+    if (hasExtras(slot)) {
+      changes_.push_back({ChangeOp::Remove, 0, 0, static_cast<std::uint32_t>(snapshots_.size())});
+      snapshots_.push_back(buildFact(slot));
+    } else {
+      changes_.push_back(
+          {ChangeOp::Remove, static_cast<std::uint32_t>(removedIds_.size()), s.arity, kNone});
+      removedIds_.insert(removedIds_.end(), tuple.begin(), tuple.end());
+      pendingIds_ += tuple.size;
+    }
   }
-  s.fact = Fact{};
-  s.data.reset();
-  s.seq = 0;
-  s.arity = 0;
-  freeSlots_.push_back(slot);
+  releaseSlot(slot);
   return true;
 }
 
@@ -179,14 +244,15 @@ bool RelationalState::apply(const Fact& fact) {
 void RelationalState::recordAdd(SlotId slot) {
   if (!recordChanges_) return;
   slots_[slot].pendingAdd = static_cast<std::uint32_t>(changes_.size());
-  changes_.push_back({ChangeOp::Add, slot, kNone});
+  pendingIds_ += slots_[slot].arity;
+  changes_.push_back({ChangeOp::Add, slot, 0, kNone});
 }
 
 void RelationalState::snapshotPending(SlotId slot) {
   Slot& s = slots_[slot];
   if (s.pendingAdd == kNone) return;
   changes_[s.pendingAdd].snapshot = static_cast<std::uint32_t>(snapshots_.size());
-  snapshots_.push_back(s.fact);
+  snapshots_.push_back(buildFact(slot));
   s.pendingAdd = kNone;
 }
 
@@ -198,7 +264,7 @@ const Fact* RelationalState::find(const std::vector<std::string>& tuple) const {
   std::vector<SymbolId> ids;
   if (!lookupIds(tuple, ids)) return nullptr;
   SlotId slot = tuples_.find({ids.data(), static_cast<std::uint32_t>(ids.size())});
-  return slot == kNoSlot ? nullptr : &slots_[slot].fact;
+  return slot == kNoSlot ? nullptr : &factOf(slot);
 }
 
 std::vector<const Fact*> RelationalState::query(const std::vector<std::string>& pattern) const {
@@ -221,45 +287,66 @@ std::vector<const Fact*> RelationalState::query(const std::vector<std::string>& 
         }
       continue;
     }
-    ids[i] = symbols_.find(symbol);
+    ids[i] = symbols_->find(symbol);
     if (ids[i] == kNoSymbol) return found;
   }
   forEachCandidate(ids.data(), arity, [&](SlotId slot) {
-    const SymbolId* tuple = slots_[slot].data.get();
+    const SymbolId* tuple = slots_[slot].data;
     for (std::uint32_t i = 0; i < arity; ++i)
       if (tuple[i] != tuple[first[i]]) return true;
-    found.push_back(&slots_[slot].fact);
+    found.push_back(&factOf(slot));
     return true;
   });
   return found;
 }
 
 std::vector<Fact> RelationalState::sortedFacts() const {
-  std::vector<std::pair<std::string, const Fact*>> texts;
+  std::vector<std::pair<std::string, Fact>> texts;
   texts.reserve(size());
-  for (const Slot& s : slots_)
-    if (s.seq != 0) texts.emplace_back(toString(s.fact), &s.fact);
+  for (SlotId slot = 0; slot < slots_.size(); ++slot)
+    if (slots_[slot].seq != 0) {
+      Fact fact = buildFact(slot);
+      std::string text = toString(fact);
+      texts.emplace_back(std::move(text), std::move(fact));
+    }
   std::sort(texts.begin(), texts.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Fact> facts;
   facts.reserve(texts.size());
-  for (const auto& entry : texts) facts.push_back(*entry.second);
+  for (auto& entry : texts) facts.push_back(std::move(entry.second));
   return facts;
+}
+
+bool RelationalState::hasExtras(SlotId slot) const {
+  const Fact* fact = slots_[slot].fact.load(std::memory_order_acquire);
+  return fact && (!fact->params.empty() || fact->value);
 }
 
 std::vector<StateChange> RelationalState::takeChanges() {
   std::vector<StateChange> out;
+  if (changes_.empty()) return out;
   out.reserve(changes_.size());
+  auto batch = std::make_shared<ChangeBatch>(symbols_);
+  batch->starts.reserve(changes_.size() + 1);
+  batch->ids.reserve(pendingIds_);
   for (const PendingChange& change : changes_) {
     if (change.snapshot != kNone) {
       out.push_back({change.op, std::move(snapshots_[change.snapshot])});
+    } else if (change.op == ChangeOp::Remove) {
+      out.push_back({change.op, {batch, batch->add(removedIds_.data() + change.slot, change.arity)}});
     } else {
-      out.push_back({change.op, slots_[change.slot].fact});
-      slots_[change.slot].pendingAdd = kNone;
+      Slot& s = slots_[change.slot];
+      s.pendingAdd = kNone;
+      if (hasExtras(change.slot))
+        out.push_back({change.op, buildFact(change.slot)});
+      else
+        out.push_back({change.op, {batch, batch->add(s.data, s.arity)}});
     }
   }
   changes_.clear();
   snapshots_.clear();
+  removedIds_.clear();
+  pendingIds_ = 0;
   return out;
 }
 

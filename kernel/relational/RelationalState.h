@@ -2,18 +2,27 @@
 // The relational state (SPEC §5): the set of facts, indexed by predicate and by argument
 // position, with change events for the scheduler and a change journal for the rule engine.
 //
+// Storage: a fact is its slot, a few dozen bytes in a StableArray: the tuple's symbol ids (inline
+// up to arity 3), its position in each index bucket and its sequence number. The Fact object
+// with the symbol texts is built only when someone asks for it (find, query, factOf) or when the
+// fact carries parameters or a value, so rules can derive hundreds of thousands of facts without
+// a heap allocation per fact.
+//
 // Threads: not safe for concurrent writers; the kernel serialises changes. The const methods
-// only read (there are no mutable caches), so any number of readers may call them concurrently
-// while no writer runs.
+// may run concurrently with each other while no writer runs: the only thing they write is the
+// lazily built Fact of a slot, which is published with an atomic compare-and-swap.
+#include <atomic>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
+#include "relational/ChangedFact.h"
 #include "relational/Fact.h"
+#include "relational/HugePageAllocator.h"
+#include "relational/StableArray.h"
 #include "relational/SymbolTable.h"
 #include "relational/TupleTable.h"
 
@@ -25,7 +34,8 @@ enum class ChangeOp { Add, Remove };
 /// parameters or the value of a fact already present).
 struct StateChange {
   ChangeOp op;
-  Fact fact;
+  /// Converts to const Fact& (built when first read).
+  ChangedFact fact;
 };
 
 /// What the rule engine needs to know of a change: Add names the slot that holds the new fact
@@ -50,12 +60,13 @@ struct Journal {
 class RelationalState {
  public:
   using SlotId = std::uint32_t;
-  using Bucket = std::vector<SlotId>;
+  using Bucket = std::vector<SlotId, HugePageAllocator<SlotId>>;
   static constexpr SlotId kNoSlot = 0xffffffffu;
 
   RelationalState();
   RelationalState(const RelationalState&) = delete;
   RelationalState& operator=(const RelationalState&) = delete;
+  ~RelationalState();
 
   /// Adds a fact (its '!' is ignored). A new tuple, or a present tuple with other parameters or
   /// another value, gives true and a change event; an identical fact gives false.
@@ -86,12 +97,13 @@ class RelationalState {
   void setRecordChanges(bool record) { recordChanges_ = record; }
 
   // ---- Id-level access, for the rule engine --------------------------------------------------
-  const SymbolTable& symbols() const { return symbols_; }
-  SymbolId intern(std::string_view text) { return symbols_.intern(text); }
+  const SymbolTable& symbols() const { return *symbols_; }
+  SymbolId intern(std::string_view text) { return symbols_->intern(text); }
   SlotId findSlot(IdSpan tuple) const { return tuples_.find(tuple); }
-  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data.get(), slots_[slot].arity}; }
+  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data, slots_[slot].arity}; }
   std::uint64_t seqOf(SlotId slot) const { return slots_[slot].seq; }
-  const Fact& factOf(SlotId slot) const { return slots_[slot].fact; }
+  /// The fact in `slot`, built on first request. Valid until that fact is removed.
+  const Fact& factOf(SlotId slot) const;
   /// The facts of `predicate`/`arity` with `symbol` at `position` (position 0: all facts of the
   /// predicate, pass symbol == predicate). nullptr when there are none.
   const Bucket* bucket(SymbolId predicate, std::uint32_t arity, std::uint32_t position,
@@ -116,21 +128,27 @@ class RelationalState {
   std::uint64_t identity() const { return identity_; }
 
  private:
+  static constexpr std::uint32_t kInlineArity = 3;
   struct Slot {
-    Fact fact;
-    std::unique_ptr<SymbolId[]> data;  // arity ids, then arity positions in their buckets
-    std::uint64_t seq = 0;             // 0: a free slot
+    SymbolId* data = nullptr;  // arity ids, then arity positions in their buckets
+    std::uint64_t seq = 0;     // 0: a free slot
     std::uint32_t arity = 0;
-    std::uint32_t pendingAdd = kNone;  // its change event still to copy the fact from here
+    std::uint32_t pendingAdd = 0xffffffffu;  // its change event still to copy the fact from here
+    // Owned; null until asked for, unless the fact has parameters or a value (then it holds
+    // them). Atomic because concurrent readers may build it.
+    mutable std::atomic<Fact*> fact{nullptr};
+    SymbolId inlineData[2 * kInlineArity];  // data for arity <= kInlineArity
   };
   static constexpr std::uint32_t kNone = 0xffffffffu;
-  // A change event, materialised lazily: an Add copies the fact from its slot in takeChanges(),
-  // unless the fact changes first (then a snapshot is taken); a Remove keeps the removed fact.
-  // That keeps recording cheap while rules derive many facts in one go.
+  // A change event, materialised lazily: an Add copies the tuple from its slot in takeChanges(),
+  // unless the fact changes first (then a snapshot is taken); a Remove keeps the removed tuple's
+  // ids (or a snapshot, if the fact had parameters or a value). That keeps recording cheap while
+  // rules derive many facts in one go.
   struct PendingChange {
     ChangeOp op;
-    SlotId slot;
-    std::uint32_t snapshot;  // index in snapshots_, or kNone
+    std::uint32_t slot;      // Add: the fact's slot; Remove: offset of its ids in removedIds_
+    std::uint32_t arity;     // Remove: of the removed tuple
+    std::uint32_t snapshot;  // index in snapshots_ (the fact as it was then), or kNone
   };
   struct BucketKey {
     SymbolId predicate;
@@ -147,7 +165,13 @@ class RelationalState {
   static BucketKey keyOf(IdSpan tuple, std::uint32_t position);
   /// Converts a tuple of texts to ids without interning; false if a symbol is unknown.
   bool lookupIds(const std::vector<std::string>& tuple, std::vector<SymbolId>& ids) const;
-  bool insert(IdSpan tuple, Fact&& fact);
+  bool insert(IdSpan tuple, relact::Params&& params, std::optional<double> value);
+  SlotId allocateSlot(IdSpan tuple);
+  void releaseSlot(SlotId slot);
+  /// A new Fact of the slot's tuple, with its parameters and value.
+  Fact buildFact(SlotId slot) const;
+  /// Whether the slot's fact has parameters or a value.
+  bool hasExtras(SlotId slot) const;
   void link(SlotId slot);
   void unlink(SlotId slot);
   void recordAdd(SlotId slot);
@@ -155,21 +179,23 @@ class RelationalState {
   void snapshotPending(SlotId slot);
 
   struct SlotTuple {
-    const std::deque<Slot>* slots;
+    const StableArray<Slot>* slots;
     IdSpan operator()(SlotId slot) const {
       const Slot& s = (*slots)[slot];
-      return {s.data.get(), s.arity};
+      return {s.data, s.arity};
     }
   };
 
-  SymbolTable symbols_;
-  std::deque<Slot> slots_;  // a deque: facts stay in place, so Fact pointers stay valid
+  std::shared_ptr<SymbolTable> symbols_;  // shared with the change batches handed out
+  StableArray<Slot> slots_;
   std::vector<SlotId> freeSlots_;
   TupleTable<SlotTuple> tuples_;
   std::unordered_map<BucketKey, Bucket, BucketKeyHash> buckets_;
   std::unordered_map<std::uint32_t, std::vector<SymbolId>> predicatesByArity_;
-  std::vector<PendingChange> changes_;
+  std::vector<PendingChange, HugePageAllocator<PendingChange>> changes_;
   std::vector<Fact> snapshots_;
+  std::vector<SymbolId> removedIds_;
+  std::size_t pendingIds_ = 0;  // symbol ids the pending changes will copy, to reserve for
   bool recordChanges_ = true;
   bool journaling_ = false;
   Journal journal_;
@@ -201,7 +227,7 @@ void RelationalState::forEachCandidate(const SymbolId* ids, std::uint32_t arity,
     if (!anyBound) smallest = bucket(predicate, arity, 0, predicate);
     if (!smallest) return true;
     for (SlotId slot : *smallest) {
-      const SymbolId* tuple = slots_[slot].data.get();
+      const SymbolId* tuple = slots_[slot].data;
       bool match = true;
       for (std::uint32_t i = 1; i < arity && match; ++i)
         match = ids[i] == kNoSymbol || ids[i] == tuple[i];

@@ -8,7 +8,7 @@ SymbolId SymbolTable::intern(std::string_view text) {
   if (auto it = ids_.find(text); it != ids_.end()) return it->second;
   if (names_.size() >= kNoSymbol) throw std::length_error("SymbolTable::intern: too many symbols");
   auto id = static_cast<SymbolId>(names_.size());
-  names_.emplace_back(text);
+  names_.emplace_back() = std::string(text);
   ids_.emplace(names_.back(), id);
   return id;
 }

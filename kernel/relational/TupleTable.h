@@ -1,11 +1,13 @@
 #pragma once
-// An open-addressing hash set of fact slots keyed by their symbol-id tuple. It stores only the
-// 32-bit slot numbers; the tuples live in the store's slots, which `TupleOf` (a callable from
-// slot to IdSpan) gives. That keeps the "is this tuple present" index at a few bytes per fact.
+// An open-addressing hash set of fact slots keyed by their symbol-id tuple. It stores the 32-bit
+// slot numbers with 32 bits of their hash; the tuples live in the store's slots, which `TupleOf`
+// (a callable from slot to IdSpan) gives. That keeps the "is this tuple present" index at a few
+// bytes per fact.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "relational/HugePageAllocator.h"
 #include "relational/SymbolTable.h"
 
 namespace relact::internal {
@@ -42,30 +44,32 @@ class TupleTable {
   /// The slot holding `tuple`, or kMissing.
   std::uint32_t find(IdSpan tuple) const {
     if (cells_.empty()) return kMissing;
+    std::uint32_t tag = tagOf(hashTuple(tuple));
     std::size_t mask = cells_.size() - 1;
-    for (std::size_t i = hashTuple(tuple) & mask;; i = (i + 1) & mask) {
-      std::uint32_t cell = cells_[i];
-      if (cell == kEmpty) return kMissing;
-      if (cell != kErased && tupleOf_(cell) == tuple) return cell;
+    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
+      const Cell& cell = cells_[i];
+      if (cell.slot == kEmpty) return kMissing;
+      if (cell.tag == tag && cell.slot != kErased && tupleOf_(cell.slot) == tuple) return cell.slot;
     }
   }
   /// Adds `slot`, whose tuple must not be present yet.
   void insert(std::uint32_t slot) {
     if ((used_ + 1) * 2 > cells_.size()) grow();
-    place(slot, hashTuple(tupleOf_(slot)));
+    place(slot, tagOf(hashTuple(tupleOf_(slot))));
     ++size_;
   }
   /// Removes the entry of `tuple`, if present.
   void erase(IdSpan tuple) {
     if (cells_.empty()) return;
+    std::uint32_t tag = tagOf(hashTuple(tuple));
     std::size_t mask = cells_.size() - 1;
-    for (std::size_t i = hashTuple(tuple) & mask;; i = (i + 1) & mask) {
-      std::uint32_t cell = cells_[i];
-      if (cell == kEmpty) return;
-      if (cell != kErased && tupleOf_(cell) == tuple) {
+    for (std::size_t i = tag & mask;; i = (i + 1) & mask) {
+      Cell& cell = cells_[i];
+      if (cell.slot == kEmpty) return;
+      if (cell.tag == tag && cell.slot != kErased && tupleOf_(cell.slot) == tuple) {
         // An erased cell followed by an empty one ends no probe sequence: make it empty.
-        cells_[i] = cells_[(i + 1) & mask] == kEmpty ? kEmpty : kErased;
-        if (cells_[i] == kEmpty) --used_;
+        cell.slot = cells_[(i + 1) & mask].slot == kEmpty ? kEmpty : kErased;
+        if (cell.slot == kEmpty) --used_;
         --size_;
         return;
       }
@@ -76,27 +80,34 @@ class TupleTable {
  private:
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
   static constexpr std::uint32_t kErased = 0xfffffffeu;
+  // The tag (32 hash bits, which also give the home cell) filters mismatching cells without
+  // reading their tuple, and lets a rehash place cells without reading tuples either.
+  struct Cell {
+    std::uint32_t slot;
+    std::uint32_t tag;
+  };
+  static std::uint32_t tagOf(std::uint64_t hash) { return static_cast<std::uint32_t>(hash); }
 
-  void place(std::uint32_t slot, std::uint64_t hash) {
+  void place(std::uint32_t slot, std::uint32_t tag) {
     std::size_t mask = cells_.size() - 1;
-    std::size_t i = hash & mask;
-    while (cells_[i] != kEmpty && cells_[i] != kErased) i = (i + 1) & mask;
-    if (cells_[i] == kEmpty) ++used_;
-    cells_[i] = slot;
+    std::size_t i = tag & mask;
+    while (cells_[i].slot != kEmpty && cells_[i].slot != kErased) i = (i + 1) & mask;
+    if (cells_[i].slot == kEmpty) ++used_;
+    cells_[i] = {slot, tag};
   }
   void grow() {
     // Rehash into a table at least four times the live size; erased cells are dropped.
     std::size_t capacity = 16;
     while (capacity < (size_ + 1) * 4) capacity *= 2;
-    std::vector<std::uint32_t> old = std::move(cells_);
-    cells_.assign(capacity, kEmpty);
+    std::vector<Cell, HugePageAllocator<Cell>> old = std::move(cells_);
+    cells_.assign(capacity, Cell{kEmpty, 0});
     used_ = 0;
-    for (std::uint32_t cell : old)
-      if (cell != kEmpty && cell != kErased) place(cell, hashTuple(tupleOf_(cell)));
+    for (const Cell& cell : old)
+      if (cell.slot != kEmpty && cell.slot != kErased) place(cell.slot, cell.tag);
   }
 
   TupleOf tupleOf_;
-  std::vector<std::uint32_t> cells_;
+  std::vector<Cell, HugePageAllocator<Cell>> cells_;
   std::size_t size_ = 0;
   std::size_t used_ = 0;  // live plus erased cells
 };

@@ -117,3 +117,80 @@ TEST_CASE("sortedFacts lists every fact sorted by its text") {
   for (const Fact& f : facts) out.push_back(toString(f));
   CHECK(out == Tuple{"(a a)", "(a b){ k=1 }", "(m)=2", "(z)"});
 }
+
+TEST_CASE("change events are built when read, also after the state is gone") {
+  std::vector<StateChange> changes;
+  {
+    RelationalState state;
+    addAll(state, {"(on a b)", "(on b c){ h=2 }", "(go a)=1.5", "(wide a b c d e)"});
+    state.remove({"on", "a", "b"});
+    state.remove({"on", "b", "c"});
+    state.remove({"wide", "a", "b", "c", "d", "e"});
+    changes = state.takeChanges();
+  }
+  std::vector<std::string> out;
+  for (const StateChange& change : changes)
+    out.push_back((change.op == ChangeOp::Add ? "+" : "-") + toString(change.fact));
+  CHECK(out == Tuple{"+(on a b)", "+(on b c){ h=2 }", "+(go a)=1.5", "+(wide a b c d e)",
+                     "-(on a b)", "-(on b c){ h=2 }", "-(wide a b c d e)"});
+  // Copies and moves read the same facts; a moved-from event reads as an empty fact.
+  std::vector<StateChange> copies = changes;
+  CHECK(toString(copies[0].fact) == "(on a b)");
+  CHECK(copies[1].fact->params.number("h") == 2.0);
+  StateChange moved = std::move(copies[0]);
+  CHECK(toString(moved.fact) == "(on a b)");
+  CHECK(copies[0].fact->symbols.empty());
+  StateChange built{ChangeOp::Add, parseFact("(x y)")};
+  CHECK(toString(built.fact) == "(x y)");
+}
+
+TEST_CASE("an Add event still pending reports the fact as added, not as it is later") {
+  RelationalState state;
+  state.add(parseFact("(a b)"));
+  state.add(parseFact("(a b){ k=1 }"));  // an update before the events are taken
+  state.remove({"a", "b"});
+  state.add(parseFact("(c d e f)"));  // may reuse the removed fact's slot
+  std::vector<std::string> out;
+  for (const StateChange& change : state.takeChanges()) out.push_back(toString(change.fact));
+  CHECK(out == Tuple{"(a b)", "(a b){ k=1 }", "(a b){ k=1 }", "(c d e f)"});
+}
+
+TEST_CASE("a fact read before an update shows the update; dropping parameters is one too") {
+  RelationalState state;
+  state.add(parseFact("(on a b)"));
+  const Fact* read = state.find({"on", "a", "b"});
+  REQUIRE(read);
+  CHECK(!state.add(parseFact("(on a b)")));  // reading it built it: still no change
+  CHECK(state.add(parseFact("(on a b){ h=1 }")));
+  CHECK(state.find({"on", "a", "b"}) == read);
+  CHECK(read->params.number("h") == 1.0);
+  CHECK(state.add(parseFact("(on a b)")));  // back to no parameters: an update
+  CHECK(read->params.empty());
+  CHECK(!state.add(parseFact("(on a b)")));
+  std::vector<std::string> out;
+  for (const StateChange& change : state.takeChanges()) out.push_back(toString(change.fact));
+  CHECK(out == Tuple{"(on a b)", "(on a b){ h=1 }", "(on a b)"});
+}
+
+TEST_CASE("slots freed by facts of one arity hold facts of another") {
+  RelationalState state;
+  for (int round = 0; round < 3; ++round) {
+    for (int i = 0; i < 300; ++i) {
+      std::string n = std::to_string(i);
+      if (round % 2 == 0)
+        state.add(Fact{{"wide", n, "b", "c", "d"}, {}, {}, false});
+      else
+        state.add(Fact{{"narrow", n}, {}, {}, false});
+    }
+    CHECK(state.size() == 300);
+    CHECK(state.query({"wide", "_", "b", "c", "d"}).size() == (round % 2 == 0 ? 300u : 0u));
+    CHECK(state.query({"narrow", "?x"}).size() == (round % 2 == 1 ? 300u : 0u));
+    for (int i = 0; i < 300; ++i) {
+      std::string n = std::to_string(i);
+      CHECK((round % 2 == 0 ? state.remove({"wide", n, "b", "c", "d"})
+                            : state.remove({"narrow", n})));
+    }
+  }
+  CHECK(state.size() == 0);
+  CHECK(state.takeChanges().size() == 1800);
+}

@@ -1,0 +1,59 @@
+#pragma once
+// A std::allocator replacement for the fact store's large arrays. Blocks of 2 MiB and more are
+// aligned to 2 MiB and advised as transparent huge pages (madvise MADV_HUGEPAGE), so that the
+// first touch of a big slot or index array costs one page fault per 2 MiB instead of one per
+// 4 KiB; on a virtual machine a 4 KiB fault costs microseconds. Smaller blocks come from the
+// ordinary operator new. The advice is only advice: without THP the memory is ordinary.
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <new>
+
+namespace relact::internal {
+
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+/// Advises [data, data + bytes) (data 2 MiB aligned) as huge pages; failures are ignored.
+inline void adviseHugePages(void* data, std::size_t bytes) noexcept {
+#ifdef MADV_HUGEPAGE
+  // Whole huge pages only: the kernel would round a partial one up past the block.
+  std::size_t whole = bytes / kHugePageBytes * kHugePageBytes;
+  if (whole > 0) madvise(data, whole, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    std::size_t bytes = n * sizeof(T);
+    if (bytes < kHugePageBytes) return static_cast<T*>(::operator new(bytes));
+    void* data = ::operator new(bytes, std::align_val_t{kHugePageBytes});
+    adviseHugePages(data, bytes);
+    return static_cast<T*>(data);
+  }
+  void deallocate(T* data, std::size_t n) noexcept {
+    if (n * sizeof(T) < kHugePageBytes)
+      ::operator delete(data);
+    else
+      ::operator delete(data, std::align_val_t{kHugePageBytes});
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept {
+    return false;
+  }
+};
+
+}  // namespace relact::internal
