@@ -176,6 +176,23 @@ TEST_CASE("removing the detector's fact removes every fact it asserted" * doctes
   CHECK(h.facts() == std::vector<std::string>{"(marker)"});
 }
 
+TEST_CASE("new parameters restart the detector without dropping its facts") {
+  Harness h(scenario(), {OBJECTDETECTOR_PLUGIN}, options());
+  h.fact("(ObjectDetector){ noise=0 }");
+  h.runFor(0.5);
+  REQUIRE(h.isTrue("(on objA table)"));
+  const std::size_t from = h.timeline().size();
+  h.fact("(ObjectDetector){ noise=0.001 }");
+  h.runFor(0.5);
+  CHECK(h.isTrue("(running ObjectDetector)"));
+  for (std::size_t i = from; i < h.timeline().size(); ++i) {
+    INFO(h.timeline()[i]);
+    CHECK_FALSE(startsWith(h.timeline()[i], "- (on "));
+    CHECK_FALSE(startsWith(h.timeline()[i], "- (object "));
+  }
+  CHECK(additions(h, "(pose crate)", from) > 0);  // noisy now
+}
+
 TEST_CASE("bad parameters are errors naming the parameter") {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"rate=-1", "parameter rate must be a number > 0"},
