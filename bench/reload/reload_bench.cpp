@@ -44,6 +44,16 @@ double bareLoadUnload(const fs::path& dir, int i) {
   return wallSeconds() - t0;
 }
 
+/// dlopen and dlclose of the file in place (what the issue quotes as about 0.1 ms).
+double inPlaceLoadUnload() {
+  double t0 = wallSeconds();
+  {
+    boost::dll::shared_library lib(
+        NOOP_PLUGIN, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  }
+  return wallSeconds() - t0;
+}
+
 /// relact's load: read the factory section, copy, dlopen, check the ABI, and unload.
 double pluginLoadUnload(const PluginLoader& loader) {
   double t0 = wallSeconds();
@@ -68,6 +78,16 @@ PauseSample reloadOnce(Kernel& kernel) {
     if (kernel.reloads() > before && s.swapTick == 0.0) s.swapTick = d;
   }
   return s;
+}
+
+/// The baseline: the same 10 instances destroyed and recreated in one tick, without a reload.
+double restartTick(Kernel& kernel) {
+  for (int i = 0; i < 10; ++i) kernel.addFact("(Noop n" + std::to_string(i) + ")!");
+  kernel.tick();
+  for (int i = 0; i < 10; ++i) kernel.addFact("(Noop n" + std::to_string(i) + ")");
+  double t0 = wallSeconds();
+  kernel.tick();
+  return wallSeconds() - t0;
 }
 
 std::vector<double> plainTicks(Kernel& kernel, int n) {
@@ -100,14 +120,16 @@ int main(int argc, char** argv) {
   kernel.load(loadScenario(scenario.string()));
   plainTicks(kernel, 1000);  // warm up
 
-  std::vector<double> bare, ours, tick, swap, worst;
+  std::vector<double> inPlace, bare, ours, tick, restart, swap, worst;
   for (int r = 0; r < repeats; ++r) {
     for (int i = 0; i < 40; ++i) {  // alternate A and B
+      inPlace.push_back(inPlaceLoadUnload());
       bare.push_back(bareLoadUnload(dir, i));
       ours.push_back(pluginLoadUnload(kernel.plugins()));
     }
     for (double d : plainTicks(kernel, 200)) tick.push_back(d);
     for (int i = 0; i < 20; ++i) {
+      restart.push_back(restartTick(kernel));
       PauseSample s = reloadOnce(kernel);
       swap.push_back(s.swapTick);
       worst.push_back(s.worstTick);
@@ -115,10 +137,13 @@ int main(int argc, char** argv) {
   }
   std::printf("10 live instances, %zu reloads, %zu loads\n", swap.size(), ours.size());
   std::printf("plain tick (median):                 %8.1f us\n", 1e6 * median(tick));
+  std::printf("tick that starts 10 instances (med): %8.1f us   (baseline)\n",
+              1e6 * median(restart));
   std::printf("tick that swaps the build (median):  %8.1f us   max %8.1f us\n", 1e6 * median(swap),
               1e6 * *std::max_element(swap.begin(), swap.end()));
   std::printf("longest tick while reloading (med):  %8.1f us   max %8.1f us\n", 1e6 * median(worst),
               1e6 * *std::max_element(worst.begin(), worst.end()));
+  std::printf("bare Boost.DLL load+unload in place:  %8.1f us\n", 1e6 * median(inPlace));
   std::printf("bare Boost.DLL copy+load+unload:     %8.1f us\n", 1e6 * median(bare));
   std::printf("relact plugin load+unload:           %8.1f us   (%.2fx the bare load)\n",
               1e6 * median(ours), median(ours) / median(bare));
