@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "BundledPlugins.h"
 #include "core/Kernel.h"
 
 namespace relact::testing {
@@ -21,6 +22,15 @@ std::string freshTempDir(const char* what) {
                                               std::to_string(counter++));
   fs::create_directories(dir);
   return dir.string();
+}
+
+std::string bundledFolderOrThrow() {
+  std::string folder = harnessBundledPluginFolder();
+  if (folder.empty())
+    throw std::runtime_error(
+        "Harness: loadBundledPlugins is set, but there is no lib/relact/plugins folder next to "
+        "librelact_testing (set RELACT_PLUGIN_PATH)");
+  return folder;
 }
 }  // namespace
 
@@ -47,7 +57,8 @@ Harness::Harness(const std::string& scenarioYaml, std::vector<std::string> plugi
   }
   KernelOptions ko;
   ko.pluginFiles = std::move(pluginFiles);
-  ko.loadBundledPlugins = options.loadBundledPlugins;
+  ko.loadBundledPlugins = false;  // the kernel would look next to the test executable
+  if (options.loadBundledPlugins) ko.pluginFolders.push_back(bundledFolderOrThrow());
   ko.outputDir = impl_->outputDir;
   ko.logStream = options.verbose ? stderr : nullptr;
   impl_->kernel = std::make_unique<Kernel>(ko);

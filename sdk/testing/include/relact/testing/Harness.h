@@ -7,6 +7,9 @@
 
 #include "relact/World.h"
 
+// The library is built with hidden visibility; only the harness is its interface.
+#define RELACT_TESTING_API __attribute__((visibility("default")))
+
 namespace relact::testing {
 
 struct HarnessOptions {
@@ -14,13 +17,14 @@ struct HarnessOptions {
   std::string baseDir;
   /// Folder that activities write outputs to; default: a fresh temporary folder.
   std::string outputDir;
-  /// Also load the bundled plugins (Timer, KOMO, ...) of this build or installation.
+  /// Also load the bundled plugins (Timer, KOMO, ...) of the build or installation that this
+  /// harness library belongs to (or of RELACT_PLUGIN_PATH when set).
   bool loadBundledPlugins = false;
   /// Print the kernel's log to stderr.
   bool verbose = false;
 };
 
-class Harness {
+class RELACT_TESTING_API Harness {
  public:
   /// Loads the scenario text (SPEC §8) with the given plugin files. Throws std::runtime_error
   /// with the kernel's message on invalid input or a refused plugin.
