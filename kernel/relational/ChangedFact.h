@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "relational/Fact.h"
+#include "relational/HugePageAllocator.h"
 #include "relational/SymbolTable.h"
 
 namespace relact::internal {
@@ -22,8 +23,8 @@ struct ChangeBatch {
   std::uint32_t add(const SymbolId* ids, std::uint32_t arity);
 
   std::shared_ptr<const SymbolTable> symbols;
-  std::vector<SymbolId> ids;
-  std::vector<std::uint32_t> starts;  // tuple i is ids[starts[i] .. starts[i + 1])
+  std::vector<SymbolId, HugePageAllocator<SymbolId>> ids;
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> starts;  // tuple i is ids[starts[i] .. starts[i + 1])
 };
 
 class ChangedFact {

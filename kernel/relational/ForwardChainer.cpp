@@ -288,13 +288,29 @@ void ForwardChainer::collect(const RelationalState& state, const Journal& journa
 
 // ---- Firing ---------------------------------------------------------------------------------
 
+void ForwardChainer::prefetchEffects(const RelationalState& state, std::size_t a) {
+  const auto& [r, offset] = activations_[a];
+  const SymbolId* binding = activationBindings_.data() + offset;
+  for (const Effect& effect : compiled_[r].effects) {
+    prefetchIds_.clear();
+    for (const Term& t : effect.pattern.terms)
+      prefetchIds_.push_back(t.isVariable ? binding[t.value] : t.value);
+    state.prefetch({prefetchIds_.data(), static_cast<std::uint32_t>(prefetchIds_.size())});
+  }
+}
+
 int ForwardChainer::fire(RelationalState& state, std::vector<std::string>& firedRules) {
   std::stable_sort(activations_.begin(), activations_.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   int firings = 0;
   bool removed = false, added = false;
   std::vector<SymbolId> ids;
-  for (const auto& [r, offset] : activations_) {
+  // Each effect probes a random cell of a table of ~10^6 cells; loading it a few activations
+  // ahead overlaps those cache misses instead of taking them one after the other.
+  constexpr std::size_t kLookahead = 8;
+  for (std::size_t a = 0; a < activations_.size(); ++a) {
+    if (a + kLookahead < activations_.size()) prefetchEffects(state, a + kLookahead);
+    const auto& [r, offset] = activations_[a];
     const CompiledRule& rule = compiled_[r];
     const Rule& source = rules_.rules()[r];
     if (source.maxFires && fires_[r] >= *source.maxFires) continue;

@@ -101,6 +101,8 @@ class ForwardChainer {
              bool checkPositive, bool checkNegative);
   void emit(std::uint32_t rule, const Binding& binding, bool dedup);
   int fire(RelationalState& state, std::vector<std::string>& firedRules);
+  /// Loads the tuple-table cells that activation `a`'s effects will probe.
+  void prefetchEffects(const RelationalState& state, std::size_t a);
   void reportBound(RelationalState& state, const std::vector<std::string>& firedRules,
                    ChainResult& result);
 
@@ -119,6 +121,7 @@ class ForwardChainer {
   std::vector<std::vector<SymbolId>> scratch_;                           // per join depth
   std::vector<Binding> bindingStack_;                                    // per join depth
   std::vector<SymbolId> effectIds_;
+  std::vector<SymbolId> prefetchIds_;
   Journal journal_;
 };
 

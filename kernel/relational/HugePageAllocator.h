@@ -1,6 +1,7 @@
 #pragma once
-// A std::allocator replacement for the fact store's large arrays. Blocks of 2 MiB and more are
-// aligned to 2 MiB and advised as transparent huge pages (madvise MADV_HUGEPAGE), so that the
+// A std::allocator replacement for the fact store's large arrays. Blocks of 1 MiB and more are
+// rounded up to whole 2 MiB pages, aligned to 2 MiB and advised as transparent huge pages
+// (madvise MADV_HUGEPAGE), so that the
 // first touch of a big slot or index array costs one page fault per 2 MiB instead of one per
 // 4 KiB; on a virtual machine a 4 KiB fault costs microseconds. Smaller blocks come from the
 // ordinary operator new. The advice is only advice: without THP the memory is ordinary.
@@ -13,16 +14,18 @@ namespace relact::internal {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
-/// Advises [data, data + bytes) (data 2 MiB aligned) as huge pages; failures are ignored.
+/// Advises [data, data + bytes) (both 2 MiB aligned) as huge pages; failures are ignored.
 inline void adviseHugePages(void* data, std::size_t bytes) noexcept {
 #ifdef MADV_HUGEPAGE
-  // Whole huge pages only: the kernel would round a partial one up past the block.
-  std::size_t whole = bytes / kHugePageBytes * kHugePageBytes;
-  if (whole > 0) madvise(data, whole, MADV_HUGEPAGE);
+  madvise(data, bytes, MADV_HUGEPAGE);
 #else
   (void)data;
   (void)bytes;
 #endif
+}
+
+inline std::size_t roundedUp(std::size_t bytes) {
+  return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
 }
 
 template <class T>
@@ -35,13 +38,14 @@ struct HugePageAllocator {
 
   T* allocate(std::size_t n) {
     std::size_t bytes = n * sizeof(T);
-    if (bytes < kHugePageBytes) return static_cast<T*>(::operator new(bytes));
-    void* data = ::operator new(bytes, std::align_val_t{kHugePageBytes});
-    adviseHugePages(data, bytes);
+    if (bytes < kHugePageBytes / 2) return static_cast<T*>(::operator new(bytes));
+    // From 1 MiB on, whole huge pages: at most half of the last one stays unused.
+    void* data = ::operator new(roundedUp(bytes), std::align_val_t{kHugePageBytes});
+    adviseHugePages(data, roundedUp(bytes));
     return static_cast<T*>(data);
   }
   void deallocate(T* data, std::size_t n) noexcept {
-    if (n * sizeof(T) < kHugePageBytes)
+    if (n * sizeof(T) < kHugePageBytes / 2)
       ::operator delete(data);
     else
       ::operator delete(data, std::align_val_t{kHugePageBytes});

@@ -100,6 +100,8 @@ class RelationalState {
   const SymbolTable& symbols() const { return *symbols_; }
   SymbolId intern(std::string_view text) { return symbols_->intern(text); }
   SlotId findSlot(IdSpan tuple) const { return tuples_.find(tuple); }
+  /// A hint that `tuple` will be looked up or added soon: the lookup's memory is loaded now.
+  void prefetch(IdSpan tuple) const { tuples_.prefetch(tuple); }
   IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data, slots_[slot].arity}; }
   std::uint64_t seqOf(SlotId slot) const { return slots_[slot].seq; }
   /// The fact in `slot`, built on first request. Valid until that fact is removed.

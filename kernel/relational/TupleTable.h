@@ -52,6 +52,16 @@ class TupleTable {
       if (cell.tag == tag && cell.slot != kErased && tupleOf_(cell.slot) == tuple) return cell.slot;
     }
   }
+  /// Starts loading the cell where a lookup of `tuple` begins (a hint; the table may still grow).
+  void prefetch(IdSpan tuple) const {
+    if (cells_.empty()) return;
+    const Cell* cell = &cells_[tagOf(hashTuple(tuple)) & (cells_.size() - 1)];
+#if defined(__x86_64__)
+    asm volatile("prefetcht0 %0" : : "m"(*cell));  // GCC 12 drops this __builtin_prefetch
+#else
+    __builtin_prefetch(cell);
+#endif
+  }
   /// Adds `slot`, whose tuple must not be present yet.
   void insert(std::uint32_t slot) {
     if ((used_ + 1) * 2 > cells_.size()) grow();
