@@ -140,7 +140,8 @@ TEST_CASE("unreachable.yaml: error KOMO, and no trajectory is written") {
   Harness h(scenario(), {KOMO_PLUGIN}, options());
   h.fact("(KOMO){ specs=\"komo/unreachable.yaml\" }");
   REQUIRE(h.runUntil("(error KOMO)", 1.0));
-  CHECK(stateFact(h, "error").find("KOMO: ") != std::string::npos);
+  INFO(stateFact(h, "error"));
+  CHECK(stateFact(h, "error").find("KOMO: target missed") != std::string::npos);
   CHECK_FALSE(h.isTrue("(conv KOMO)"));
   CHECK_FALSE(fs::exists(h.outputDir() + "/trajectory.dat"));
 }
