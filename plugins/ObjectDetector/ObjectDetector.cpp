@@ -46,7 +46,9 @@ struct ObjectDetector : relact::ActivityS {
   }
 
   ~ObjectDetector() override {
-    // The kernel lets a destructor remove what its activity asserted; nothing may escape here.
+    // After its fact was removed the kernel lets the destructor remove what it asserted (on a
+    // restart for new parameters or a reload they stay, for the new instance to adopt).
+    // Nothing may escape a destructor.
     try {
       for (const auto& tuple : asserted_) removeFact(tuple);
     } catch (const std::exception& e) {
