@@ -8,6 +8,7 @@
 #include <sys/mman.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <new>
 
 namespace relact::internal {
@@ -22,6 +23,15 @@ inline void adviseHugePages(void* data, std::size_t bytes) noexcept {
   (void)data;
   (void)bytes;
 #endif
+}
+
+/// Advises the whole 2 MiB pages inside [data, data + bytes) of a block that is not touched yet
+/// (one from another allocator, say a reserved std::vector) as huge pages.
+inline void adviseHugePagesWithin(void* data, std::size_t bytes) noexcept {
+  auto begin = reinterpret_cast<std::uintptr_t>(data);
+  std::uintptr_t first = (begin + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  std::uintptr_t last = (begin + bytes) / kHugePageBytes * kHugePageBytes;
+  if (last > first) adviseHugePages(reinterpret_cast<void*>(first), last - first);
 }
 
 inline std::size_t roundedUp(std::size_t bytes) {

@@ -326,6 +326,9 @@ std::vector<StateChange> RelationalState::takeChanges() {
   std::vector<StateChange> out;
   if (changes_.empty()) return out;
   out.reserve(changes_.size());
+  // std::vector's allocator is not ours; the reserved block is still untouched, so it can take
+  // the advice (a rule run may make 10^5 events at once).
+  adviseHugePagesWithin(out.data(), out.capacity() * sizeof(StateChange));
   auto batch = std::make_shared<ChangeBatch>(symbols_);
   batch->starts.reserve(changes_.size() + 1);
   batch->ids.reserve(pendingIds_);
