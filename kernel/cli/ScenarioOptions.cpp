@@ -1,0 +1,37 @@
+#include "cli/ScenarioOptions.h"
+
+namespace relact::internal {
+
+std::string scenarioArgument(const CommandLine& cl) {
+  if (cl.positional.size() != 1)
+    throw UsageError("'" + cl.command + "' needs exactly one SCENARIO.yaml");
+  return cl.positional.front();
+}
+
+Scenario scenarioWithOverrides(const CommandLine& cl) {
+  Scenario s = loadScenario(scenarioArgument(cl));
+  if (cl.has("clock")) {
+    std::string c = cl.value("clock");
+    if (c == "lockstep") s.kernel.clock = ClockMode::Lockstep;
+    else if (c == "realtime") s.kernel.clock = ClockMode::Realtime;
+    else throw UsageError("--clock must be realtime or lockstep, not '" + c + "'");
+  }
+  if (cl.has("timeout")) {
+    try {
+      s.kernel.timeout = std::stod(cl.value("timeout"));
+    } catch (const std::exception&) {
+      throw UsageError("--timeout needs a number of seconds, not '" + cl.value("timeout") + "'");
+    }
+  }
+  return s;
+}
+
+KernelOptions kernelOptions(const CommandLine& cl) {
+  KernelOptions o;
+  o.pluginFolders = cl.values("plugin-path");
+  o.outputDir = cl.value("out", ".");
+  o.watchPlugins = !cl.hasSwitch("no-watch");
+  return o;
+}
+
+}  // namespace relact::internal
