@@ -1,7 +1,8 @@
 // Benchmarks of the relational machine (issue 2):
 //  (a) transitive closure over a chain of N nodes, side by side with CLIPS in the same run;
 //  (b) one fact added and removed, with a chaining run after each, in a state of 100 000 facts
-//      where no rule matches.
+//      where no rule matches;
+//  (c) the closure again, also reading every change event's Fact (as Kernel::publish does).
 // Usage: relational_bench [--repeats R] [--sizes 100,200,500,1000] [--no-clips] [--clips PATH]
 // Pin it for stable numbers: taskset -c 0 relational_bench
 #include <malloc.h>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <new>
 #include <sstream>
 #include <string>
@@ -55,22 +57,43 @@ void operator delete[](void* p) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   operator delete(p);
 }
-// The store's large arrays are 2 MiB aligned (HugePageAllocator): count them too.
+// The store's large arrays are 2 MiB aligned (HugePageAllocator): count them too, by the size
+// asked for (malloc_usable_size of an aligned block counts the untouched rest of its mapping).
+namespace {
+struct AlignedBlock {
+  void* data;
+  std::size_t size;
+};
+AlignedBlock alignedBlocks[4096];  // few and big: a plain array, no allocation while counting
+std::size_t alignedBlockCount = 0;
+}  // namespace
+
 void* operator new(std::size_t size, std::align_val_t alignment) {
-  void* p = std::aligned_alloc(static_cast<std::size_t>(alignment),
-                               (size + static_cast<std::size_t>(alignment) - 1) /
-                                   static_cast<std::size_t>(alignment) *
-                                   static_cast<std::size_t>(alignment));
+  auto align = static_cast<std::size_t>(alignment);
+  std::size_t rounded = (size + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, rounded);
   if (!p) throw std::bad_alloc();
-  if (counting)
-    liveBytes.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  if (counting) {
+    if (alignedBlockCount == std::size(alignedBlocks)) {
+      std::fprintf(stderr, "relational_bench: too many aligned blocks to count\n");
+      std::abort();
+    }
+    alignedBlocks[alignedBlockCount++] = {p, rounded};
+    liveBytes.fetch_add(static_cast<long long>(rounded), std::memory_order_relaxed);
+  }
   return p;
 }
 void operator delete(void* p, std::align_val_t) noexcept {
-  operator delete(p);
+  for (std::size_t i = 0; i < alignedBlockCount; ++i)
+    if (alignedBlocks[i].data == p) {
+      liveBytes.fetch_sub(static_cast<long long>(alignedBlocks[i].size), std::memory_order_relaxed);
+      alignedBlocks[i] = alignedBlocks[--alignedBlockCount];
+      break;
+    }
+  std::free(p);
 }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  operator delete(p);
+void operator delete(void* p, std::size_t, std::align_val_t alignment) noexcept {
+  operator delete(p, alignment);
 }
 
 using namespace relact::internal;
@@ -102,14 +125,16 @@ std::string node(int i) {
 struct Sample {
   double seconds = 0;      // the first run in a fresh process (cold heap)
   double warmSeconds = 0;  // a second run in the same process (heap already grown)
+  double readSeconds = 0;  // a third run in the same process that also reads every event
   double facts = 0;        // facts in the state (or CLIPS's fact list) at the fixpoint
   double derived = 0;      // facts derived by the rules
   double bytesPerFact = 0;
 };
 
 /// Our chainer on the chain of n nodes: time of run() to the fixpoint, or (measureMemory) the
-/// heap per fact at the fixpoint, with the change events drained as the scheduler does.
-Sample closureOurs(int n, bool measureMemory) {
+/// heap per fact at the fixpoint, with the change events drained as the scheduler does and
+/// (readEvents) each event's fact read, as the kernel's publish() does.
+Sample closureOurs(int n, bool measureMemory, bool readEvents = false) {
   counting = measureMemory;
   long long before = liveBytes.load();
   Sample sample;
@@ -121,12 +146,17 @@ Sample closureOurs(int n, bool measureMemory) {
     auto start = Clock::now();
     ChainResult result = chainer.run(state);
     // The scheduler drains the change events every tick; their copies are part of the cost.
-    std::size_t events = state.takeChanges().size();
+    std::vector<StateChange> changes = state.takeChanges();
+    std::size_t events = changes.size(), symbols = 0;
+    if (readEvents)
+      for (const StateChange& change : changes) symbols += change.fact->symbols.size();
+    changes = {};
     sample.seconds = seconds(start);
     sample.facts = static_cast<double>(state.size());
     sample.derived = result.firings;
     sample.bytesPerFact = static_cast<double>(liveBytes.load() - before) / sample.facts;
     if (!result.fixpoint || events != std::size_t(result.firings) ||
+        (readEvents && symbols != 3 * events) ||
         state.size() != std::size_t(n) + std::size_t(n) * (n + 1) / 2) {
       std::fprintf(stderr, "closure: wrong result for n=%d: %zu facts\n", n, state.size());
       std::exit(1);
@@ -142,8 +172,9 @@ bool closureOursFresh(int n, Sample& sample) {
   std::string command = "/proc/" + std::to_string(getpid()) + "/exe --single " + std::to_string(n);
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return false;
-  bool ok = std::fscanf(pipe, "TIME %lf WARM %lf FACTS %lf DERIVED %lf", &sample.seconds,
-                        &sample.warmSeconds, &sample.facts, &sample.derived) == 4;
+  bool ok = std::fscanf(pipe, "TIME %lf WARM %lf READ %lf FACTS %lf DERIVED %lf",
+                        &sample.seconds, &sample.warmSeconds, &sample.readSeconds, &sample.facts,
+                        &sample.derived) == 5;
   return pclose(pipe) == 0 && ok;
 }
 
@@ -199,8 +230,13 @@ void benchClosure(const std::vector<int>& sizes, int repeats, const std::string&
   std::printf("%6s %9s | %9s %9s %10s %7s | %9s %9s %10s %7s | %7s %7s %6s\n", "N", "facts",
               "relact s", "warm s", "derived/s", "B/fact", "CLIPS s", "warm s", "derived/s",
               "B/fact", "cold x", "warm x", "mem x");
+  struct ReadRow {
+    int n;
+    double ours, clipsWarm;
+  };
+  std::vector<ReadRow> readRows;
   for (int n : sizes) {
-    std::vector<double> ours, theirs, oursWarm, theirsWarm;
+    std::vector<double> ours, theirs, oursWarm, theirsWarm, oursRead;
     Sample lastOurs, lastClips;
     bool clipsOk = useClips;
     double bytesPerFact = closureOurs(n, true).bytesPerFact;
@@ -212,6 +248,7 @@ void benchClosure(const std::vector<int>& sizes, int repeats, const std::string&
       lastOurs.bytesPerFact = bytesPerFact;
       ours.push_back(lastOurs.seconds);
       oursWarm.push_back(lastOurs.warmSeconds);
+      oursRead.push_back(lastOurs.readSeconds);
       if (clipsOk && (clipsOk = closureClips(clips, n, lastClips))) {
         theirs.push_back(lastClips.seconds);
         theirsWarm.push_back(lastClips.warmSeconds);
@@ -225,11 +262,25 @@ void benchClosure(const std::vector<int>& sizes, int repeats, const std::string&
       std::printf(" %9.4f %9.4f %10.0f %7.0f | %6.1fx %6.1fx %5.1fx\n", c, cw,
                   lastClips.derived / c, lastClips.bytesPerFact, c / t, cw / tw,
                   lastClips.bytesPerFact / lastOurs.bytesPerFact);
+      readRows.push_back({n, median(oursRead), cw});
     } else {
+      readRows.push_back({n, median(oursRead), 0});
       std::printf(" %9s %9s %10s %7s | %7s %7s %6s\n", "-", "-", "-", "-", "-", "-", "-");
     }
     std::fflush(stdout);
   }
+  std::printf(
+      "\n(c) the same, warm, also reading every change event's fact (as Kernel::publish does;"
+      " the events build their Fact when read)\n");
+  std::printf("%6s | %14s | %13s | %7s\n", "N", "relact+read s", "CLIPS warm s", "warm x");
+  for (const ReadRow& row : readRows) {
+    std::printf("%6d | %14.4f |", row.n, row.ours);
+    if (row.clipsWarm > 0)
+      std::printf(" %13.4f | %6.1fx\n", row.clipsWarm, row.clipsWarm / row.ours);
+    else
+      std::printf(" %13s | %7s\n", "-", "-");
+  }
+  std::fflush(stdout);
 }
 
 void benchOneFact(int stateSize, int operations, int repeats) {
@@ -297,8 +348,9 @@ int main(int argc, char** argv) {
       int n = std::stoi(argv[++i]);
       Sample sample = closureOurs(n, false);
       double warm = closureOurs(n, false).seconds;
-      std::printf("TIME %.9f WARM %.9f FACTS %.0f DERIVED %.0f\n", sample.seconds, warm,
-                  sample.facts, sample.derived);
+      double read = closureOurs(n, false, true).seconds;
+      std::printf("TIME %.9f WARM %.9f READ %.9f FACTS %.0f DERIVED %.0f\n", sample.seconds, warm,
+                  read, sample.facts, sample.derived);
       return 0;
     } else {
       std::fprintf(stderr,
