@@ -17,7 +17,7 @@ const char* const kShellHelp =
     "  ? (conv Timer t)          print the matching facts, or \"no\"; _ matches any symbol,\n"
     "                            ?X a variable: ? (conv _ t)\n"
     "  state                     print every fact\n"
-    "  plugins                   activity types and the files that provide them\n"
+    "  plugins                   activity types, the files that provide them, refused files\n"
     "  reload NAME               load a new build of a plugin (an activity type or file stem)\n"
     "  hide (pose _)             leave matching fact changes out of the timeline (hide: list)\n"
     "  show (pose _)             print them again\n"
@@ -128,6 +128,7 @@ void ShellInterpreter::printPlugins() {
   const std::vector<ActivityType> types = kernel_.pluginTypes();
   if (types.empty()) std::fputs("(no activity types loaded)\n", out_);
   for (const ActivityType& t : types) std::fprintf(out_, "%-20s %s\n", t.name.c_str(), t.file.c_str());
+  for (const PluginError& e : kernel_.pluginRefusals()) std::fprintf(out_, "refused: %s\n", e.what());
 }
 
 bool ShellInterpreter::knownPlugin(const std::string& name) const {

@@ -40,15 +40,19 @@ fs::path freshFolder(const std::string& name) {
   return dir;
 }
 
-std::unique_ptr<PtyShell> launchShell(const std::string& scenario, const fs::path& dir) {
+std::unique_ptr<PtyShell> launchShell(const std::string& scenario, const fs::path& dir,
+                                      const std::vector<std::string>& flags = {}) {
+  std::vector<std::string> args{"shell", scenario, "--out", (dir / "out").string()};
+  args.insert(args.end(), flags.begin(), flags.end());
   return std::make_unique<PtyShell>(
-      kRelact, std::vector<std::string>{"shell", scenario, "--out", (dir / "out").string()},
-      kSource, std::map<std::string, std::string>{{"RELACT_HISTORY", (dir / "history").string()}});
+      kRelact, args, kSource,
+      std::map<std::string, std::string>{{"RELACT_HISTORY", (dir / "history").string()}});
 }
 
-/// `relact shell scenario` on a terminal, once it shows its prompt.
-std::unique_ptr<PtyShell> startShell(const std::string& scenario, const fs::path& dir) {
-  auto shell = launchShell(scenario, dir);
+/// `relact shell scenario flags...` on a terminal, once it shows its prompt.
+std::unique_ptr<PtyShell> startShell(const std::string& scenario, const fs::path& dir,
+                                     const std::vector<std::string>& flags = {}) {
+  auto shell = launchShell(scenario, dir, flags);
   EXPECT_LINE(*shell, "relact shell: type help for the commands, quit or Ctrl+D to leave");
   return shell;
 }
@@ -142,13 +146,14 @@ TEST_CASE("a typed fact starts an activity, its state fact prints and answers qu
 TEST_CASE("help, plugins and reload answer; an unknown command and a malformed fact are clear "
           "errors and the shell goes on; Tab completes; Ctrl+D leaves with 0") {
   const fs::path dir = freshFolder("errors");
-  auto shell = startShell("tests/shell/data/timers.yaml", dir);
+  auto shell = startShell("tests/shell/data/timers.yaml", dir, {"--plugin-path", NOT_A_PLUGIN_DIR});
   enter(*shell, "help");
   EXPECT_CONTAINING(*shell, "? (conv Timer t)          print the matching facts");
   EXPECT_CONTAINING(*shell, "Ctrl+C                    interrupt every activity");
   enter(*shell, "plugins");
   EXPECT_CONTAINING(*shell, "relact> plugins");
   EXPECT_CONTAINING(*shell, "Timer.so");
+  EXPECT_CONTAINING(*shell, "refused: plugin " NOT_A_PLUGIN_DIR "/README.so: ");
   enter(*shell, "frobnicate now");
   EXPECT_LINE(*shell,
               "error: input:3: unknown command 'frobnicate'; facts start with '(', queries with "
