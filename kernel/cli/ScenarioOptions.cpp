@@ -12,9 +12,12 @@ Scenario scenarioWithOverrides(const CommandLine& cl) {
   Scenario s = loadScenario(scenarioArgument(cl));
   if (cl.has("clock")) {
     std::string c = cl.value("clock");
-    if (c == "lockstep") s.kernel.clock = ClockMode::Lockstep;
-    else if (c == "realtime") s.kernel.clock = ClockMode::Realtime;
-    else throw UsageError("--clock must be realtime or lockstep, not '" + c + "'");
+    if (c == "lockstep")
+      s.kernel.clock = ClockMode::Lockstep;
+    else if (c == "realtime")
+      s.kernel.clock = ClockMode::Realtime;
+    else
+      throw UsageError("--clock must be realtime or lockstep, not '" + c + "'");
   }
   if (cl.has("timeout")) {
     try {

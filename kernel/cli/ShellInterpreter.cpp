@@ -27,7 +27,8 @@ const char* const kShellHelp =
     "                            a second Ctrl+C within 2 s leaves (exit code 130)\n"
     "  Tab                       complete a command, an activity type or a symbol of the state\n"
     "  Up/Down, Ctrl+R           history (kept in $RELACT_HISTORY, default ~/.relact_history)\n"
-    "  Lines starting with # are comments. Fact changes print as they happen: time, + or -, fact.\n";
+    "  Lines starting with # are comments. Fact changes print as they happen: time, + or -, "
+    "fact.\n";
 
 namespace {
 
@@ -51,40 +52,48 @@ ShellInterpreter::ShellInterpreter(Kernel& kernel, TimelineFilter& filter,
                                    std::function<bool()> kernelRunning,
                                    std::function<void()> printKernelOutput, std::FILE* out,
                                    std::FILE* err)
-    : kernel_(kernel), filter_(filter), kernelRunning_(std::move(kernelRunning)),
-      printKernelOutput_(std::move(printKernelOutput)), out_(out), err_(err) {}
+    : kernel_(kernel),
+      filter_(filter),
+      kernelRunning_(std::move(kernelRunning)),
+      printKernelOutput_(std::move(printKernelOutput)),
+      out_(out),
+      err_(err) {}
 
 ShellInterpreter::Next ShellInterpreter::execute(const std::string& rawLine) {
   ++lineNumber_;
   const std::string line = trimmed(rawLine);
-  if (line.empty() || line[0] == '#') return Next::Continue;
-  if (line[0] == '(') {
+  Next next = Next::Continue;
+  if (line.empty() || line[0] == '#') return next;
+  if (line[0] == '(')
     changeFact(line);
-  } else if (line[0] == '?') {
+  else if (line[0] == '?')
     query(trimmed(line.substr(1)));
-  } else {
-    const auto [word, rest] = splitWord(line);
-    if (word == "quit" || word == "exit") return Next::Quit;
-    if (word == "reload") {
-      reload(rest);
-    } else if (word == "hide") {
-      hide(rest);
-    } else if (word == "show") {
-      show(rest);
-    } else if (!rest.empty() && (word == "state" || word == "plugins" || word == "help")) {
-      error("'" + word + "' takes no argument (for matching facts use ? PATTERN)");
-    } else if (word == "state") {
-      printState();
-    } else if (word == "plugins") {
-      printPlugins();
-    } else if (word == "help") {
-      printHelp();
-    } else {
-      error("unknown command '" + word +
-            "'; facts start with '(', queries with '?'; type help for the commands");
-    }
-  }
+  else
+    next = runCommand(line);
   std::fflush(out_);
+  return next;
+}
+
+ShellInterpreter::Next ShellInterpreter::runCommand(const std::string& line) {
+  const auto [word, rest] = splitWord(line);
+  if (word == "quit" || word == "exit") return Next::Quit;
+  if (word == "reload")
+    reload(rest);
+  else if (word == "hide")
+    hide(rest);
+  else if (word == "show")
+    show(rest);
+  else if (!rest.empty() && (word == "state" || word == "plugins" || word == "help"))
+    error("'" + word + "' takes no argument (for matching facts use ? PATTERN)");
+  else if (word == "state")
+    printState();
+  else if (word == "plugins")
+    printPlugins();
+  else if (word == "help")
+    printHelp();
+  else
+    error("unknown command '" + word +
+          "'; facts start with '(', queries with '?'; type help for the commands");
   return Next::Continue;
 }
 
@@ -127,13 +136,16 @@ void ShellInterpreter::printState() {
 void ShellInterpreter::printPlugins() {
   const std::vector<ActivityType> types = kernel_.pluginTypes();
   if (types.empty()) std::fputs("(no activity types loaded)\n", out_);
-  for (const ActivityType& t : types) std::fprintf(out_, "%-20s %s\n", t.name.c_str(), t.file.c_str());
-  for (const PluginError& e : kernel_.pluginRefusals()) std::fprintf(out_, "refused: %s\n", e.what());
+  for (const ActivityType& t : types)
+    std::fprintf(out_, "%-20s %s\n", t.name.c_str(), t.file.c_str());
+  for (const PluginError& e : kernel_.pluginRefusals())
+    std::fprintf(out_, "refused: %s\n", e.what());
 }
 
 bool ShellInterpreter::knownPlugin(const std::string& name) const {
   for (const ActivityType& t : kernel_.pluginTypes())
-    if (t.name == name || std::filesystem::path(t.file).stem() == name || t.file == name) return true;
+    if (t.name == name || std::filesystem::path(t.file).stem() == name || t.file == name)
+      return true;
   return false;
 }
 
@@ -206,10 +218,13 @@ void ShellInterpreter::show(const std::string& pattern) {
     return;
   }
   if (auto p = parsePattern(pattern))
-    if (!filter_.show(*p)) error("show: " + p->tupleString() + " was not hidden (type hide to list them)");
+    if (!filter_.show(*p))
+      error("show: " + p->tupleString() + " was not hidden (type hide to list them)");
 }
 
-void ShellInterpreter::printHelp() { std::fputs(kShellHelp, out_); }
+void ShellInterpreter::printHelp() {
+  std::fputs(kShellHelp, out_);
+}
 
 void ShellInterpreter::waitForTick() {
   // time() is stored when a tick begins; two ticks later the one that saw the change is done.

@@ -30,6 +30,8 @@ class ShellInterpreter {
                                        const std::string& word) const;
 
  private:
+  /// A line that is neither a fact nor a query: a command word and its argument.
+  Next runCommand(const std::string& line);
   void changeFact(const std::string& text);
   void query(const std::string& pattern);
   void printState();

@@ -30,8 +30,8 @@ class LineEditor {
 };
 
 /// The words that may complete `word`, which starts at `start` in `line` (Tab).
-using Completer =
-    std::function<std::vector<std::string>(const std::string& line, int start, const std::string& word)>;
+using Completer = std::function<std::vector<std::string>(const std::string& line, int start,
+                                                         const std::string& word)>;
 
 /// readline on stdin/stdout. SIGINT is left to the caller (rl_catch_signals = 0). History is
 /// read from and appended to `historyFile` unless it is empty. One instance at a time.

@@ -27,7 +27,9 @@ class ReadlineEditor : public LineEditor {
  public:
   ReadlineEditor(const std::string& prompt, std::string historyFile, LineHandler handler,
                  Completer completer)
-      : prompt_(prompt), historyFile_(std::move(historyFile)), handler_(std::move(handler)),
+      : prompt_(prompt),
+        historyFile_(std::move(historyFile)),
+        handler_(std::move(handler)),
         completer_(std::move(completer)) {
     rl_readline_name = "relact";
     rl_catch_signals = 0;  // Ctrl+C is the kernel's interrupt (SPEC §4), handled by the shell
@@ -123,7 +125,8 @@ class ReadlineEditor : public LineEditor {
  private:
   void remember(const std::string& text) {
     if (text.find_first_not_of(" \t") == std::string::npos) return;
-    HIST_ENTRY* last = history_length > 0 ? history_get(history_base + history_length - 1) : nullptr;
+    HIST_ENTRY* last =
+        history_length > 0 ? history_get(history_base + history_length - 1) : nullptr;
     if (last && text == last->line) return;
     add_history(text.c_str());
     if (historyFile_.empty()) return;

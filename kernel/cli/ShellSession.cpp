@@ -1,9 +1,8 @@
 #include "cli/ShellSession.h"
 
+#include <pthread.h>
 #include <sys/select.h>
 #include <unistd.h>
-
-#include <pthread.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -60,13 +59,18 @@ class SignalForwarding {
   struct sigaction previousHangup_ {};
 };
 
-bool interactive() { return isatty(STDIN_FILENO) && isatty(STDOUT_FILENO); }
+bool interactive() {
+  return isatty(STDIN_FILENO) && isatty(STDOUT_FILENO);
+}
 
 int exitCodeFor(RunOutcome outcome) {
   switch (outcome) {
-    case RunOutcome::Stopped: return kExitQuit;
-    case RunOutcome::Interrupted: return kExitInterrupted;
-    default: return kExitFailed;
+    case RunOutcome::Stopped:
+      return kExitQuit;
+    case RunOutcome::Interrupted:
+      return kExitInterrupted;
+    default:
+      return kExitFailed;
   }
 }
 
@@ -106,8 +110,8 @@ void ShellSession::startKernel() {
 int ShellSession::run() {
   SignalForwarding forwarding(kernel_, wake_);
   ShellInterpreter interpreter(
-      kernel_, filter_, [this] { return !kernelDone_.load(); }, [this] { printPending(); },
-      stdout, stderr);
+      kernel_, filter_, [this] { return !kernelDone_.load(); }, [this] { printPending(); }, stdout,
+      stderr);
   auto handler = [&](const std::string& line) {
     const bool quit = interpreter.execute(line) == ShellInterpreter::Next::Quit;
     printPending();
@@ -118,11 +122,10 @@ int ShellSession::run() {
   };
   if (interactive()) {
     std::fputs("relact shell: type help for the commands, quit or Ctrl+D to leave\n", stdout);
-    editor_ = makeReadlineEditor(
-        "relact> ", shellHistoryFile(), handler,
-        [&](const std::string& line, int start, const std::string& word) {
-          return interpreter.completions(line, start, word);
-        });
+    editor_ = makeReadlineEditor("relact> ", shellHistoryFile(), handler,
+                                 [&](const std::string& line, int start, const std::string& word) {
+                                   return interpreter.completions(line, start, word);
+                                 });
   } else {
     editor_ = makePipeReader(handler);
   }
@@ -140,8 +143,8 @@ void ShellSession::waitForInput() {
   FD_ZERO(&readable);
   FD_SET(STDIN_FILENO, &readable);
   FD_SET(wake_.readFd(), &readable);
-  const int n = select(std::max(STDIN_FILENO, wake_.readFd()) + 1, &readable, nullptr, nullptr,
-                       nullptr);
+  const int n =
+      select(std::max(STDIN_FILENO, wake_.readFd()) + 1, &readable, nullptr, nullptr, nullptr);
   if (n < 0) {
     if (errno != EINTR) {
       std::fprintf(stderr, "relact shell: select failed: %s\n", std::strerror(errno));

@@ -7,7 +7,9 @@
 namespace relact::internal {
 namespace {
 
-bool sameTuple(const Fact& a, const Fact& b) { return a.symbols == b.symbols; }
+bool sameTuple(const Fact& a, const Fact& b) {
+  return a.symbols == b.symbols;
+}
 
 }  // namespace
 

@@ -29,8 +29,10 @@ struct Cursor {
   std::string& line() { return lines.back(); }
   void put(char c) {
     if (line().size() < column) line().resize(column, ' ');
-    if (column < line().size()) line()[column] = c;
-    else line().push_back(c);
+    if (column < line().size())
+      line()[column] = c;
+    else
+      line().push_back(c);
     ++column;
   }
   /// ESC [ params final: only the ones readline's redisplay uses matter here.

@@ -22,19 +22,21 @@ namespace {
 const std::string kRelact = RELACT_BINARY;
 const std::string kSource = PROJECT_SOURCE_DIR;
 
-#define EXPECT_LINE(shell, text) \
-  REQUIRE_MESSAGE((shell).expectLine(text), "no line \"" << (text) << "\" in:\n" << (shell).screen())
-#define EXPECT_TYPED_LINE(shell, text)             \
-  REQUIRE_MESSAGE((shell).expectTypedLine(text), \
-                  "the line being typed is not \"" << (text) << "\" in:\n" << (shell).screen())
-#define EXPECT_CONTAINING(shell, text)              \
-  REQUIRE_MESSAGE((shell).expectContaining(text), \
-                  "no line with \"" << (text) << "\" in:\n" << (shell).screen())
+#define EXPECT_LINE(shell, text)                                                 \
+  REQUIRE_MESSAGE((shell).expectLine(text), "no line \"" << (text) << "\" in:\n" \
+                                                         << (shell).screen())
+#define EXPECT_TYPED_LINE(shell, text)                                            \
+  REQUIRE_MESSAGE((shell).expectTypedLine(text), "the line being typed is not \"" \
+                                                     << (text) << "\" in:\n"      \
+                                                     << (shell).screen())
+#define EXPECT_CONTAINING(shell, text)                                                      \
+  REQUIRE_MESSAGE((shell).expectContaining(text), "no line with \"" << (text) << "\" in:\n" \
+                                                                    << (shell).screen())
 
 /// An empty folder of its own for one test: the history file and the output folder.
 fs::path freshFolder(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() /
-                 ("relact_shell_tests_" + std::to_string(getpid()) + "_" + name);
+  fs::path dir =
+      fs::temp_directory_path() / ("relact_shell_tests_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -117,8 +119,9 @@ TEST_CASE("docs/shell.md's example session replays: every line it shows appears,
   CHECK(shell->waitForExit() == 0);
 }
 
-TEST_CASE("a typed fact starts an activity, its state fact prints and answers queries; removing "
-          "the fact stops it") {
+TEST_CASE(
+    "a typed fact starts an activity, its state fact prints and answers queries; removing "
+    "the fact stops it") {
   const fs::path dir = freshFolder("facts");
   auto shell = startShell("tests/shell/data/timers.yaml", dir);
   enter(*shell, "(Timer t){ duration=1000 }");
@@ -143,8 +146,9 @@ TEST_CASE("a typed fact starts an activity, its state fact prints and answers qu
   CHECK(shell->waitForExit() == 0);
 }
 
-TEST_CASE("help, plugins and reload answer; an unknown command and a malformed fact are clear "
-          "errors and the shell goes on; Tab completes; Ctrl+D leaves with 0") {
+TEST_CASE(
+    "help, plugins and reload answer; an unknown command and a malformed fact are clear "
+    "errors and the shell goes on; Tab completes; Ctrl+D leaves with 0") {
   const fs::path dir = freshFolder("errors");
   auto shell = startShell("tests/shell/data/timers.yaml", dir, {"--plugin-path", NOT_A_PLUGIN_DIR});
   enter(*shell, "help");
@@ -159,11 +163,14 @@ TEST_CASE("help, plugins and reload answer; an unknown command and a malformed f
               "error: input:3: unknown command 'frobnicate'; facts start with '(', queries with "
               "'?'; type help for the commands");
   enter(*shell, "(Timer t){ duration=");
-  EXPECT_CONTAINING(*shell, "error: input:4: fact \"(Timer t){ duration=\": column 20: expected a parameter value");
+  EXPECT_CONTAINING(
+      *shell,
+      "error: input:4: fact \"(Timer t){ duration=\": column 20: expected a parameter value");
   enter(*shell, "? (ready");
   EXPECT_CONTAINING(*shell, "error: input:5: fact \"(ready\"");
   enter(*shell, "reload NoSuchPlugin");
-  EXPECT_LINE(*shell, "error: input:6: reload: no loaded plugin provides 'NoSuchPlugin' (see plugins)");
+  EXPECT_LINE(*shell,
+              "error: input:6: reload: no loaded plugin provides 'NoSuchPlugin' (see plugins)");
   enter(*shell, "reload Timer");
   EXPECT_CONTAINING(*shell, "info    plugins: reloaded ");
   EXPECT_LINE(*shell, "reloaded Timer");
@@ -190,9 +197,7 @@ TEST_CASE("help, plugins and reload answer; an unknown command and a malformed f
 
 TEST_CASE("history: the up arrow brings back the previous line, also from the last session") {
   const fs::path dir = freshFolder("history");
-  {
-    std::ofstream(dir / "history") << "? (from the last session)\n";
-  }
+  { std::ofstream(dir / "history") << "? (from the last session)\n"; }
   auto shell = startShell("tests/shell/data/timers.yaml", dir);
   EXPECT_TYPED_LINE(*shell, "relact> ");
   shell->type("\x1b[A\r");
@@ -209,8 +214,9 @@ TEST_CASE("history: the up arrow brings back the previous line, also from the la
   CHECK(readText(dir / "history") == "? (from the last session)\n? (ready)\nquit\n");
 }
 
-TEST_CASE("Ctrl+C interrupts every activity and the shell goes on; a second one within 2 s "
-          "leaves with 130") {
+TEST_CASE(
+    "Ctrl+C interrupts every activity and the shell goes on; a second one within 2 s "
+    "leaves with 130") {
   const fs::path dir = freshFolder("interrupt");
   auto shell = startShell("tests/shell/data/timers.yaml", dir);
   enter(*shell, "(Timer t){ duration=1000 }");
@@ -244,10 +250,11 @@ TEST_CASE("piped commands: no prompt, no echo; answers and errors in order; exit
   CHECK(WEXITSTATUS(status) == 0);
   std::vector<std::string> lines;
   std::istringstream stdoutText(readText(out));
-  for (std::string l; std::getline(stdoutText, l);) lines.push_back(relact::test::withoutTimeStamp(l));
+  for (std::string l; std::getline(stdoutText, l);)
+    lines.push_back(relact::test::withoutTimeStamp(l));
   const std::vector<std::string> expected = {
       "+ (ready)",
-      "(ready)",                   // ? (ready)
+      "(ready)",  // ? (ready)
       "+ (Timer a){ duration=0 }",
       "+ (configure Timer a)",
       "- (configure Timer a)",
@@ -255,12 +262,12 @@ TEST_CASE("piped commands: no prompt, no echo; answers and errors in order; exit
       "- (running Timer a)",
       "+ (conv Timer a)",
       "+ (done a)",
-      "(done a)",                  // ? (done a)
+      "(done a)",  // ? (done a)
       "+ (Timer b){ duration=1000 }",
       "+ (configure Timer b)",
       "- (configure Timer b)",
       "+ (running Timer b)",
-      "(running Timer b)",         // ? (running Timer _)
+      "(running Timer b)",  // ? (running Timer _)
       "- (Timer a){ duration=0 }",
       "- (conv Timer a)",
       "not in the state: (Timer a)",
@@ -268,11 +275,11 @@ TEST_CASE("piped commands: no prompt, no echo; answers and errors in order; exit
       "(done a)",
       "(ready)",
       "(running Timer b)",
-      "no",                          // ? (nothing here)
+      "no",                            // ? (nothing here)
       "+ (Timer c){ duration=1000 }",  // (running Timer c) is hidden
       "+ (configure Timer c)",
       "- (configure Timer c)",
-      "(running Timer c)",             // ? (running Timer c)
+      "(running Timer c)",  // ? (running Timer c)
   };
   CHECK(lines == expected);
   const std::string errors = readText(err);
