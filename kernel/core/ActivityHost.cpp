@@ -64,6 +64,9 @@ void ActivityHost::markError(const std::string& message) {
 
 bool ActivityHost::stop(double timeoutSeconds) {
   detached_ = true;
+  // When the activity's fact is gone (not a restart for new parameters or a hot reload), its
+  // destructor may still remove the facts it asserted, e.g. a sensor's readings.
+  destructorMayApplyFacts_ = !services_.state->matches(fact_.symbols);
   bool done = tryDestroy(timeoutSeconds);
   removeStateFact();
   return done;
@@ -72,7 +75,9 @@ bool ActivityHost::stop(double timeoutSeconds) {
 bool ActivityHost::tryDestroy(double timeoutSeconds) {
   if (!instance_) return true;
   if (!instance_->stopWorker(timeoutSeconds)) return false;
+  inDestructor_ = true;
   Outcome outcome = instance_->destroy();
+  inDestructor_ = false;
   instance_ = nullptr;
   if (!outcome.ok)
     services_.logger->error(key_, "destructor threw: " + outcome.message);
@@ -119,7 +124,7 @@ void ActivityHost::removeStateFact() {
 }
 
 std::string ActivityHost::applyFact(const std::string& text) {
-  if (detached_) return {};
+  if (detached_ && !(inDestructor_ && destructorMayApplyFacts_)) return {};
   try {
     services_.state->apply(parseFact(text, key_));
     return {};

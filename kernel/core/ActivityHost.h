@@ -80,6 +80,8 @@ class ActivityHost final : public ActivityContext {
   int state_ = CONFIGURE;
   std::vector<std::string> stateTuple_;
   std::atomic<bool> detached_{false};
+  bool destructorMayApplyFacts_ = false;  ///< kernel thread only
+  bool inDestructor_ = false;             ///< kernel thread only
   bool failed_ = false;
   bool suspended_ = false;
 };

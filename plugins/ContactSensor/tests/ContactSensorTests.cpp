@@ -127,9 +127,7 @@ TEST_CASE("links= and objects= filter the contacts reported") {
   CHECK(reported("(ContactSensor){ objects=\"ball\" }").empty());
 }
 
-// Removing the facts needs the kernel to let a destructor apply facts after its activity's fact
-// is gone (ActivityHost::applyFact returns early once detached); skipped until that lands.
-TEST_CASE("removing the sensor's fact removes its contact facts" * doctest::skip()) {
+TEST_CASE("removing the sensor's fact removes its contact facts") {
   Harness h(scene(), {CONTACTSENSOR_PLUGIN, CONTROL_PLUGIN}, options());
   h.fact("(ContactSensor)");
   h.fact(kSwingIntoWall);

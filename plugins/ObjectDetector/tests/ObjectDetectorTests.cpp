@@ -162,9 +162,7 @@ TEST_CASE("poses are updated `rate` times a second") {
   CHECK(additions(h, "(object crate)") == 1);  // asserted once
 }
 
-// Removing the facts needs the kernel to let a destructor apply facts after its activity's fact
-// is gone (ActivityHost::applyFact returns early once detached); skipped until that lands.
-TEST_CASE("removing the detector's fact removes every fact it asserted" * doctest::skip()) {
+TEST_CASE("removing the detector's fact removes every fact it asserted") {
   Harness h(scenario(), {OBJECTDETECTOR_PLUGIN}, options());
   h.fact("(marker)");
   h.fact("(ObjectDetector){ noise=0.001 }");
