@@ -114,6 +114,7 @@ fs::path templateRoot() {
 struct TemplateFile {
   fs::path source;    ///< the template file
   fs::path relative;  ///< its path in the new folder, placeholders replaced
+  std::string raw;    ///< its contents as in the template
   std::string text;   ///< its contents, placeholders replaced
 };
 
@@ -175,13 +176,41 @@ std::vector<TemplateFile> loadTemplates(const fs::path& root, const std::string&
       TemplateFile file;
       file.source = entry.path();
       file.relative = substitute(relative.string(), values, entry.path().string());
-      file.text = substitute(readFile(entry.path()), values, entry.path().string());
+      file.raw = readFile(entry.path());
+      file.text = substitute(file.raw, values, entry.path().string());
       files[relative] = std::move(file);
     }
   }
   std::vector<TemplateFile> out;
   for (auto& [relative, file] : files) out.push_back(std::move(file));
   return out;
+}
+
+bool isCppSource(const fs::path& path) {
+  static const std::set<std::string> extensions = {".cpp", ".cc", ".h", ".hpp"};
+  return extensions.count(path.extension().string()) > 0;
+}
+
+/// "file:line" where the templates' C++ code (comments aside) has `name` as a word, e.g. a member
+/// (`log`) or a fact symbol (`hold`) that a class or activity of that name would clash with;
+/// empty when it does not. Placeholders (@NAME@) are not words.
+std::string templateUseOf(const std::string& name, const std::vector<TemplateFile>& files) {
+  auto isWordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const TemplateFile& file : files) {
+    if (!isCppSource(file.source)) continue;
+    std::istringstream lines(file.raw);
+    std::string line;
+    for (int number = 1; std::getline(lines, line); ++number) {
+      line = line.substr(0, line.find("//"));
+      for (std::size_t at = line.find(name); at != std::string::npos; at = line.find(name, at + 1)) {
+        std::size_t end = at + name.size();
+        bool word = (at == 0 || (!isWordChar(line[at - 1]) && line[at - 1] != '@')) &&
+                    (end == line.size() || (!isWordChar(line[end]) && line[end] != '@'));
+        if (word) return file.source.string() + ":" + std::to_string(number);
+      }
+    }
+  }
+  return {};
 }
 
 // ---- the new folder -----------------------------------------------------------------------
@@ -241,6 +270,9 @@ int createActivity(const CommandLine& cl) {
                                                      {"NAME_UPPER", upperCase(name)}};
   std::vector<TemplateFile> files =
       loadTemplates(templateRoot(), threaded ? "threaded" : "plain", values);
+  if (std::string use = templateUseOf(name, files); !use.empty())
+    throw NewActivityError("'" + name + "' is a name the generated code uses itself (" + use +
+                           "); choose another NAME");
   writeFolder(dir, files);
   printNextSteps(name, dir, threaded, files);
   return kExitCreated;

@@ -30,6 +30,8 @@ expect_refusal "'conv' is a state name" conv
 expect_refusal "'s243' is a state name" s243
 expect_refusal "'_Hidden' is reserved in C++" _Hidden
 expect_refusal "'test' is a target name CMake reserves" test
+expect_refusal "'log' is a name the generated code uses itself" log
+expect_refusal "'terms' is a name the generated code uses itself" terms --threaded
 expect_refusal "needs exactly one NAME" One Two
 expect_refusal "needs exactly one NAME"
 mkdir Taken; touch Taken/keep
