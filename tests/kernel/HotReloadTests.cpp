@@ -281,7 +281,11 @@ TEST_CASE("reload: 1000 reloads in one process leave no old copy, no growth, eve
                                                 << " KiB; growth over the "
                                                    "next 900: "
                                                 << growth << " KiB");
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  MESSAGE("the resident-memory check is off under a sanitizer (it keeps state per loaded module)");
+#else
   CHECK(growth < 2048);
+#endif
   CHECK(copies.size() == 1000);
   std::size_t stillMapped = 0;
   for (const std::string& copy : copies) stillMapped += isMappedIntoProcess(copy) ? 1 : 0;
