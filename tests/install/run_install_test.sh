@@ -50,4 +50,5 @@ test -f "$work/docs/Blink/build/Blink.so" && test -f "$work/docs/work/Crunch/bui
 # The installed command refuses, too.
 rc=0; "$prefix/bin/relact" new-activity Blink --dir "$work/docs/Blink" 2> "$work/refusal.txt" || rc=$?
 [ "$rc" -eq 2 ] && grep -q "already exists" "$work/refusal.txt"
-echo "install test: OK"
+echo "install test: OK; the generated threaded suite once more:"
+"$work/docs/work/Crunch/build/Crunch_tests"

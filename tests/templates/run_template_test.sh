@@ -58,11 +58,11 @@ cmake -S "$wrapper" -B wrapper-build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_P
 cmake --build wrapper-build > build.log || { cat build.log; exit 1; }
 ctest --test-dir wrapper-build --output-on-failure | tee ctest.txt
 grep -q "plugin.Plain .*Passed" ctest.txt && grep -q "plugin.Spin .*Passed" ctest.txt
-wrapper-build/plugins/Spin/Spin_tests | tail -3
 
 plugins_out="wrapper-build/lib/relact/plugins"
 "$relact" run plugins/Plain/Plain.yaml --plugin-path "$plugins_out" --final-state plain.txt
 grep -qx "(conv Plain)" plain.txt
 "$relact" run plugins/Spin/Spin.yaml --plugin-path "$plugins_out" --final-state spin.txt
 grep -qx "(conv Spin)" spin.txt && grep -q "^(result Spin){ value=1.64493" spin.txt
-echo "template test: OK"
+echo "template test: OK; the generated threaded suite once more:"
+wrapper-build/plugins/Spin/Spin_tests
