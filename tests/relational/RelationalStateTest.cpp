@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "relational/FactParser.h"
 #include "relational/RelationalState.h"
@@ -193,4 +194,19 @@ TEST_CASE("slots freed by facts of one arity hold facts of another") {
   }
   CHECK(state.size() == 0);
   CHECK(state.takeChanges().size() == 1800);
+}
+
+TEST_CASE("concurrent readers that build the same facts get the same Fact objects") {
+  RelationalState state;
+  for (int i = 0; i < 2000; ++i) state.add(Fact{{"n", std::to_string(i)}, {}, {}, false});
+  std::vector<const Fact*> seen[2];
+  auto read = [&](int reader) {
+    for (int i = 0; i < 2000; ++i) seen[reader].push_back(state.find({"n", std::to_string(i)}));
+  };
+  std::thread other(read, 1);
+  read(0);
+  other.join();
+  CHECK(seen[0] == seen[1]);
+  CHECK(std::count(seen[0].begin(), seen[0].end(), nullptr) == 0);
+  CHECK(toString(*seen[1][1999]) == "(n 1999)");
 }
