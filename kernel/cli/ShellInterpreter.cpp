@@ -166,7 +166,7 @@ void ShellInterpreter::reload(const std::string& name) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (kernelRunning_() && kernel_.reloadPending() && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  printKernelOutput_();
+  waitForTick();  // the refusal's error fact settles at the tick after the swap
   if (kernel_.reloadPending())
     std::fprintf(out_, "reload of %s is still pending\n", name.c_str());
   else if (kernel_.reloads() > before)

@@ -5,6 +5,7 @@ target_link_libraries(shell_tests PRIVATE doctest::doctest util)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/notaplugin)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/notaplugin/README.so "this is a text file, not a shared library\n")
 target_compile_definitions(shell_tests PRIVATE
+  TIMER_PLUGIN="$<TARGET_FILE:Timer>"
   NOT_A_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/notaplugin"
   RELACT_BINARY="$<TARGET_FILE:relact>"
   PROJECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

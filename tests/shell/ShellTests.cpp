@@ -43,18 +43,19 @@ fs::path freshFolder(const std::string& name) {
 }
 
 std::unique_ptr<PtyShell> launchShell(const std::string& scenario, const fs::path& dir,
-                                      const std::vector<std::string>& flags = {}) {
+                                      const std::vector<std::string>& flags = {},
+                                      std::map<std::string, std::string> env = {}) {
   std::vector<std::string> args{"shell", scenario, "--out", (dir / "out").string()};
   args.insert(args.end(), flags.begin(), flags.end());
-  return std::make_unique<PtyShell>(
-      kRelact, args, kSource,
-      std::map<std::string, std::string>{{"RELACT_HISTORY", (dir / "history").string()}});
+  env["RELACT_HISTORY"] = (dir / "history").string();
+  return std::make_unique<PtyShell>(kRelact, args, kSource, env);
 }
 
 /// `relact shell scenario flags...` on a terminal, once it shows its prompt.
 std::unique_ptr<PtyShell> startShell(const std::string& scenario, const fs::path& dir,
-                                     const std::vector<std::string>& flags = {}) {
-  auto shell = launchShell(scenario, dir, flags);
+                                     const std::vector<std::string>& flags = {},
+                                     std::map<std::string, std::string> env = {}) {
+  auto shell = launchShell(scenario, dir, flags, std::move(env));
   EXPECT_LINE(*shell, "relact shell: type help for the commands, quit or Ctrl+D to leave");
   return shell;
 }
@@ -192,6 +193,29 @@ TEST_CASE(
   EXPECT_LINE(*shell, "(Timer t){ duration=1000 }");
   EXPECT_TYPED_LINE(*shell, "relact> ");
   shell->type("\x04");
+  CHECK(shell->waitForExit() == 0);
+}
+
+TEST_CASE(
+    "reload: a refused new build is an error and an (error plugin) fact; the old build "
+    "keeps running") {
+  const fs::path dir = freshFolder("reload");
+  const fs::path plugins = dir / "plugins";
+  fs::create_directories(plugins);
+  fs::copy_file(TIMER_PLUGIN, plugins / "Timer.so");
+  auto shell = startShell("tests/shell/data/timers.yaml", dir, {"--no-watch"},
+                          {{"RELACT_PLUGIN_PATH", plugins.string()}});
+  enter(*shell, "plugins");
+  EXPECT_LINE(*shell, "Timer                " + (plugins / "Timer.so").string());
+  { std::ofstream((plugins / "Timer.so").string(), std::ios::trunc) << "not a library any more\n"; }
+  enter(*shell, "reload Timer");
+  EXPECT_CONTAINING(*shell, "+ (error plugin Timer){ msg=");
+  EXPECT_LINE(*shell,
+              "error: input:2: reload of Timer refused; the old build keeps running (see the log "
+              "above)");
+  enter(*shell, "(Timer t){ duration=1000 }");
+  EXPECT_LINE(*shell, "+ (running Timer t)");
+  enter(*shell, "quit");
   CHECK(shell->waitForExit() == 0);
 }
 
