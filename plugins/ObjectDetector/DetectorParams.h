@@ -21,7 +21,4 @@ struct DetectorParams {
 DetectorParams readDetectorParams(const ActivityS& activity,
                                   const std::vector<std::string>& worldObjects);
 
-/// "objA table" or "objA,table" -> {objA, table}.
-std::vector<std::string> splitNames(const std::string& list);
-
 }  // namespace relact::internal

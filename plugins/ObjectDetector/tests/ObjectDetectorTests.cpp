@@ -200,7 +200,7 @@ TEST_CASE("bad parameters are errors naming the parameter") {
       {"on_tol=0", "parameter on_tol must be a number > 0"},
       {"objects=3", "parameter objects must be a string of names"},
       {"objects=\"objA nothing\"", "parameter objects names 'nothing', which is not a world"},
-      {"objects=\"\"", "parameter objects names no object"},
+      {"objects=\"\"", "parameter objects names nothing"},
       {"nosie=0.1", "unknown parameter nosie (known: objects, on_tol, noise, rate, seed)"},
   };
   for (const auto& [param, message] : cases) {

@@ -1,6 +1,7 @@
 #pragma once
 // The base class for new activities (thesis Appendix A.2): state changes that the relational
 // state follows, and helpers to set, remove and query facts and to reach the world.
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -75,6 +76,53 @@ struct ActivityS : Activity {
       throw ActivityException(out.str());
     }
     return v;
+  }
+
+  /// Throws an ActivityException naming the first parameter that is not in `known`: a typo such
+  /// as link="link7" would otherwise be silently ignored.
+  void requireKnownParams(const std::vector<std::string>& known) const {
+    for (const auto& [key, value] : params.values()) {
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      throw ActivityException(name() + ": unknown parameter " + key + " (known: " +
+                              joinedNames(known) + ")");
+    }
+  }
+
+  /// The names listed in string parameter `key` (`objects="objA table"`, spaces or commas
+  /// between), each one of `allowed`; all of `allowed` when the parameter is absent. Throws an
+  /// ActivityException naming the activity, the key and the name; `what` says what a name must
+  /// be ("a world object").
+  std::vector<std::string> namesParam(const std::string& key,
+                                      const std::vector<std::string>& allowed,
+                                      const std::string& what) const {
+    if (!params.has(key)) return allowed;
+    const auto list = params.string(key);
+    if (!list)
+      throw ActivityException(name() + ": parameter " + key + " must be a string of names, e.g. " +
+                              key + "=\"" + (allowed.empty() ? "NAME" : allowed.front()) + "\"");
+    std::vector<std::string> names;
+    std::string current;
+    for (char c : *list + " ") {
+      if (c != ' ' && c != ',' && c != '\t') {
+        current += c;
+      } else if (!current.empty()) {
+        names.push_back(current);
+        current.clear();
+      }
+    }
+    if (names.empty()) throw ActivityException(name() + ": parameter " + key + " names nothing");
+    for (const std::string& n : names)
+      if (std::find(allowed.begin(), allowed.end(), n) == allowed.end())
+        throw ActivityException(name() + ": parameter " + key + " names '" + n +
+                                "', which is not " + what + " (" + joinedNames(allowed) + ")");
+    return names;
+  }
+
+  /// "a, b, c": for messages that list names.
+  static std::string joinedNames(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
   }
 
   bool hasWorld() { return context().world() != nullptr; }
