@@ -19,26 +19,19 @@ constexpr std::uint32_t kMaxArity = 0xffff;
 
 }  // namespace
 
-std::size_t RelationalState::BucketKeyHash::operator()(const BucketKey& k) const {
-  std::uint64_t h = (std::uint64_t{k.predicate} << 32 | k.symbol) * 0x9e3779b97f4a7c15ull;
-  h ^= (h >> 31) + k.arityAndPosition * 0xff51afd7ed558ccdull;
-  return static_cast<std::size_t>(h ^ (h >> 29));
-}
-
 RelationalState::RelationalState()
     : symbols_(std::make_shared<SymbolTable>()),
       tuples_(SlotTuple{&slots_}),
       identity_(nextIdentity++) {}
 
-RelationalState::BucketKey RelationalState::keyOf(IdSpan tuple, std::uint32_t position) {
+BucketKey RelationalState::keyOf(IdSpan tuple, std::uint32_t position) {
   return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
 }
 
 const RelationalState::Bucket* RelationalState::bucket(SymbolId predicate, std::uint32_t arity,
                                                        std::uint32_t position,
                                                        SymbolId symbol) const {
-  auto it = buckets_.find({predicate, symbol, arity << 16 | position});
-  return it == buckets_.end() ? nullptr : &it->second;
+  return buckets_.find({predicate, symbol, arity << 16 | position});
 }
 
 const std::vector<SymbolId>* RelationalState::predicatesWithArity(std::uint32_t arity) const {
@@ -178,9 +171,9 @@ void RelationalState::link(SlotId slot) {
   Slot& s = slots_[slot];
   IdSpan tuple{s.data, s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
-    auto [it, isNew] = buckets_.try_emplace(keyOf(tuple, position));
-    s.data[s.arity + position] = static_cast<SymbolId>(it->second.size());
-    it->second.push_back(slot);
+    auto [bucket, isNew] = buckets_.tryEmplace(keyOf(tuple, position));
+    s.data[s.arity + position] = static_cast<SymbolId>(bucket->size());
+    bucket->push_back(slot);
     if (isNew && position == 0) {
       auto& predicates = predicatesByArity_[s.arity];
       if (std::find(predicates.begin(), predicates.end(), tuple.data[0]) == predicates.end())
@@ -193,14 +186,14 @@ void RelationalState::unlink(SlotId slot) {
   Slot& s = slots_[slot];
   IdSpan tuple{s.data, s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
-    auto it = buckets_.find(keyOf(tuple, position));
-    Bucket& b = it->second;
+    BucketKey key = keyOf(tuple, position);
+    Bucket& b = *buckets_.find(key);
     SymbolId index = s.data[s.arity + position];
     SlotId moved = b.back();
     b[index] = moved;
     slots_[moved].data[slots_[moved].arity + position] = index;
     b.pop_back();
-    if (b.empty()) buckets_.erase(it);
+    if (b.empty()) buckets_.erase(key);
   }
 }
 

@@ -19,6 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "relational/BucketIndex.h"
 #include "relational/ChangedFact.h"
 #include "relational/Fact.h"
 #include "relational/HugePageAllocator.h"
@@ -60,7 +61,7 @@ struct Journal {
 class RelationalState {
  public:
   using SlotId = std::uint32_t;
-  using Bucket = std::vector<SlotId, HugePageAllocator<SlotId>>;
+  using Bucket = SlotBucket;
   static constexpr SlotId kNoSlot = 0xffffffffu;
 
   RelationalState();
@@ -152,18 +153,6 @@ class RelationalState {
     std::uint32_t arity;     // Remove: of the removed tuple
     std::uint32_t snapshot;  // index in snapshots_ (the fact as it was then), or kNone
   };
-  struct BucketKey {
-    SymbolId predicate;
-    SymbolId symbol;
-    std::uint32_t arityAndPosition;
-    bool operator==(const BucketKey& o) const {
-      return predicate == o.predicate && symbol == o.symbol &&
-             arityAndPosition == o.arityAndPosition;
-    }
-  };
-  struct BucketKeyHash {
-    std::size_t operator()(const BucketKey& k) const;
-  };
   static BucketKey keyOf(IdSpan tuple, std::uint32_t position);
   /// Converts a tuple of texts to ids without interning; false if a symbol is unknown.
   bool lookupIds(const std::vector<std::string>& tuple, std::vector<SymbolId>& ids) const;
@@ -192,7 +181,7 @@ class RelationalState {
   StableArray<Slot> slots_;
   std::vector<SlotId> freeSlots_;
   TupleTable<SlotTuple> tuples_;
-  std::unordered_map<BucketKey, Bucket, BucketKeyHash> buckets_;
+  BucketIndex buckets_;
   std::unordered_map<std::uint32_t, std::vector<SymbolId>> predicatesByArity_;
   std::vector<PendingChange, HugePageAllocator<PendingChange>> changes_;
   std::vector<Fact> snapshots_;

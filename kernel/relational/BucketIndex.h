@@ -1,0 +1,108 @@
+#pragma once
+// The argument index of the fact store: (predicate, arity, position, symbol) -> the slots of the
+// facts with that symbol at that position. Open addressing with linear probing in one array of
+// keys and buckets, so a lookup is a multiply and (mostly) one cache line, not a division by a
+// prime and a walk over heap nodes as in std::unordered_map; erasing shifts the entries after
+// it back, so there are no tombstones. Bucket pointers stay valid until the next tryEmplace or
+// erase.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "relational/HugePageAllocator.h"
+#include "relational/SymbolTable.h"
+
+namespace relact::internal {
+
+using SlotBucket = std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>>;
+
+struct BucketKey {
+  SymbolId predicate;
+  SymbolId symbol;
+  std::uint32_t arityAndPosition;  // arity << 16 | position
+  bool operator==(const BucketKey& o) const {
+    return predicate == o.predicate && symbol == o.symbol &&
+           arityAndPosition == o.arityAndPosition;
+  }
+};
+
+class BucketIndex {
+ public:
+  SlotBucket* find(const BucketKey& key) {
+    std::size_t i = indexOf(key);
+    return i == kMissing ? nullptr : &entries_[i].bucket;
+  }
+  const SlotBucket* find(const BucketKey& key) const {
+    std::size_t i = indexOf(key);
+    return i == kMissing ? nullptr : &entries_[i].bucket;
+  }
+  /// The bucket of `key`, and whether it is new (then empty).
+  std::pair<SlotBucket*, bool> tryEmplace(const BucketKey& key) {
+    if ((size_ + 1) * 2 > entries_.size()) grow();
+    std::size_t mask = entries_.size() - 1;
+    std::size_t i = hashOf(key) & mask;
+    for (; entries_[i].used(); i = (i + 1) & mask)
+      if (entries_[i].key == key) return {&entries_[i].bucket, false};
+    entries_[i].key = key;
+    ++size_;
+    return {&entries_[i].bucket, true};
+  }
+  void erase(const BucketKey& key) {
+    std::size_t i = indexOf(key);
+    if (i == kMissing) return;
+    std::size_t mask = entries_.size() - 1;
+    entries_[i] = Entry{};
+    // Backward shift: an entry after the hole moves into it unless its home lies after the hole.
+    for (std::size_t j = (i + 1) & mask; entries_[j].used(); j = (j + 1) & mask) {
+      std::size_t home = hashOf(entries_[j].key) & mask;
+      if (((j - home) & mask) >= ((j - i) & mask)) {
+        entries_[i] = std::move(entries_[j]);
+        entries_[j] = Entry{};
+        i = j;
+      }
+    }
+    --size_;
+  }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::size_t kMissing = ~std::size_t{0};
+  struct Entry {
+    BucketKey key{kNoSymbol, 0, 0};
+    SlotBucket bucket;
+    bool used() const { return key.predicate != kNoSymbol; }
+  };
+
+  static std::uint64_t hashOf(const BucketKey& k) {
+    std::uint64_t h = (std::uint64_t{k.predicate} << 32 | k.symbol) ^
+                      std::uint64_t{k.arityAndPosition} * 0x9e3779b97f4a7c15ull;
+    h ^= h >> 33;  // murmur3's finaliser
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    return h ^ (h >> 33);
+  }
+  std::size_t indexOf(const BucketKey& key) const {
+    if (entries_.empty()) return kMissing;
+    std::size_t mask = entries_.size() - 1;
+    for (std::size_t i = hashOf(key) & mask; entries_[i].used(); i = (i + 1) & mask)
+      if (entries_[i].key == key) return i;
+    return kMissing;
+  }
+  void grow() {
+    std::vector<Entry> old = std::move(entries_);
+    entries_ = std::vector<Entry>(old.empty() ? 16 : old.size() * 2);
+    std::size_t mask = entries_.size() - 1;
+    for (Entry& entry : old) {
+      if (!entry.used()) continue;
+      std::size_t i = hashOf(entry.key) & mask;
+      while (entries_[i].used()) i = (i + 1) & mask;
+      entries_[i] = std::move(entry);
+    }
+  }
+
+  std::vector<Entry> entries_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace relact::internal
