@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "cli/ScenarioOptions.h"
 #include "common/InputError.h"
 #include "core/EventLog.h"
 #include "core/Kernel.h"
@@ -39,38 +40,6 @@ void installInterruptHandler(Kernel& kernel) {
   sigaction(SIGINT, &action, nullptr);
   action.sa_handler = onHangup;
   sigaction(SIGHUP, &action, nullptr);
-}
-
-std::string scenarioArgument(const CommandLine& cl) {
-  if (cl.positional.size() != 1)
-    throw UsageError("'" + cl.command + "' needs exactly one SCENARIO.yaml");
-  return cl.positional.front();
-}
-
-Scenario scenarioWithOverrides(const CommandLine& cl) {
-  Scenario s = loadScenario(scenarioArgument(cl));
-  if (cl.has("clock")) {
-    std::string c = cl.value("clock");
-    if (c == "lockstep") s.kernel.clock = ClockMode::Lockstep;
-    else if (c == "realtime") s.kernel.clock = ClockMode::Realtime;
-    else throw UsageError("--clock must be realtime or lockstep, not '" + c + "'");
-  }
-  if (cl.has("timeout")) {
-    try {
-      s.kernel.timeout = std::stod(cl.value("timeout"));
-    } catch (const std::exception&) {
-      throw UsageError("--timeout needs a number of seconds, not '" + cl.value("timeout") + "'");
-    }
-  }
-  return s;
-}
-
-KernelOptions kernelOptions(const CommandLine& cl) {
-  KernelOptions o;
-  o.pluginFolders = cl.values("plugin-path");
-  o.outputDir = cl.value("out", ".");
-  o.watchPlugins = !cl.hasSwitch("no-watch");
-  return o;
 }
 
 void writeFinalState(const std::string& path, const std::vector<std::string>& facts) {

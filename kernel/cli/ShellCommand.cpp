@@ -21,12 +21,6 @@ namespace {
 constexpr int kExitInvalid = 2;
 
 /// "   1.230  + (conv KOMO)", as printTimelineLine writes it for `relact run`.
-std::string timelineText(const FactEvent& e) {
-  char stamp[32];
-  std::snprintf(stamp, sizeof stamp, "%9.3f  %c ", e.time, e.op == ChangeOp::Add ? '+' : '-');
-  return stamp + e.fact;
-}
-
 /// A person types in wall-clock time and leaves when done: realtime unless --clock says
 /// otherwise, no timeout unless --timeout sets one.
 void adaptForShell(const CommandLine& cl, Scenario& scenario) {
@@ -54,7 +48,7 @@ int shellCommand(const CommandLine& cl) {
     kernel.addListener([&](const FactEvent& e) {
       if (events) events->write(e);
       const Fact fact = parseFact(e.fact, "kernel event");  // the kernel's own text: valid
-      if (!filter.hidden(fact)) output.post(stdout, timelineText(e));
+      if (!filter.hidden(fact)) output.post(stdout, timelineLine(e));
       if (auto notice = watch.noticeFor(e, fact)) output.post(stdout, *notice);
     });
     kernel.load(scenario);

@@ -19,8 +19,9 @@ const char* kUsage =
     "                                           SIGHUP reloads every plugin)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
-    "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--plugin-path DIR]... [--out DIR]\n"
-    "                                                      run it and type facts (type 'help')\n"
+    "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
+    "                             [--plugin-path DIR]... [--out DIR] [--no-watch]\n"
+    "                                                      run it and type facts (docs/shell.md)\n"
     "  relact new-activity NAME [--threaded] [--dir DIR]   a new plugin folder from the template\n"
     "exit codes: 0 goal reached (or nothing left to do); 1 a fail fact or timeout;\n"
     "            2 invalid input; 130 interrupted\n";

@@ -41,9 +41,15 @@ void JsonEventLog::write(const FactEvent& event) {
   std::fflush(file_);
 }
 
+std::string timelineLine(const FactEvent& event) {
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "%9.3f  %c ", event.time,
+                event.op == ChangeOp::Add ? '+' : '-');
+  return stamp + event.fact;
+}
+
 void printTimelineLine(std::FILE* out, const FactEvent& event) {
-  std::fprintf(out, "%9.3f  %c %s\n", event.time, event.op == ChangeOp::Add ? '+' : '-',
-               event.fact.c_str());
+  std::fprintf(out, "%s\n", timelineLine(event).c_str());
   std::fflush(out);
 }
 

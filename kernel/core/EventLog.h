@@ -21,7 +21,9 @@ class JsonEventLog {
   std::FILE* file_;
 };
 
-/// "   1.230  + (conv KOMO)"
+/// "    1.230  + (conv KOMO)": one line of the timeline, without the newline.
+std::string timelineLine(const FactEvent& event);
+/// The line, with a newline, flushed.
 void printTimelineLine(std::FILE* out, const FactEvent& event);
 
 std::string jsonEscape(const std::string& text);

@@ -250,7 +250,7 @@ TEST_CASE(
   EXPECT_TYPED_LINE(*shell, "relact> half a line");
   shell->type("\x03");
   EXPECT_LINE(*shell, "relact> half a line^C");
-  EXPECT_CONTAINING(*shell, "kernel: interrupt: calling interruptHandler(2) of 1 activities");
+  EXPECT_CONTAINING(*shell, "kernel: interrupt: calling interruptHandler(2) of 1 activity");
   EXPECT_LINE(*shell, "- (running Timer t)");
   EXPECT_LINE(*shell, "+ (abort Timer t)");
   enter(*shell, "? (abort Timer _)");  // the dropped half line is not part of it
