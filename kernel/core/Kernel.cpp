@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 #include <unistd.h>
@@ -18,10 +19,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string defaultCacheDir() {
-  static std::atomic<int> counter{0};
-  return (fs::temp_directory_path() /
-          ("relact-plugins-" + std::to_string(getpid()) + "-" + std::to_string(counter++)))
-      .string();
+  // mkdtemp, not a counter: two copies of the kernel in one process (a test program and the
+  // test harness library) would count alike and share, then delete, each other's folder.
+  std::string pattern =
+      (fs::temp_directory_path() / ("relact-plugins-" + std::to_string(getpid()) + "-XXXXXX"))
+          .string();
+  if (!mkdtemp(pattern.data())) return pattern.substr(0, pattern.size() - 7) + "-fallback";
+  return pattern;
 }
 
 }  // namespace
@@ -283,7 +287,9 @@ void Kernel::handleInterrupts() {
   }
   lastInterruptWall_ = now;
   logger_.info("kernel", "interrupt: calling interruptHandler(2) of " +
-                             std::to_string(hosts_.size()) + " activities (again within 2 s quits)");
+                             std::to_string(hosts_.size()) +
+                             (hosts_.size() == 1 ? " activity" : " activities") +
+                             " (again within 2 s quits)");
   for (const std::string& key : std::vector<std::string>(startOrder_)) {
     auto it = hosts_.find(key);
     if (it != hosts_.end()) it->second->interrupt(SIGINT);

@@ -1,6 +1,6 @@
 #include "core/PluginLibrary.h"
 
-#include <atomic>
+#include <cstdlib>
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <filesystem>
@@ -26,12 +26,15 @@ std::vector<std::string> listFactorySymbols(const std::string& file) {
 }
 
 std::string uniqueCopyPath(const std::string& file, const std::string& cacheDir) {
-  static std::atomic<unsigned> counter{0};
+  // mkstemps creates the file, so no other loader (another kernel in this process, another
+  // process sharing the folder) can pick the same path while this copy is mapped.
   fs::create_directories(cacheDir);
   std::string stem = fs::path(file).stem().string();
-  return (fs::path(cacheDir) / (stem + "-" + std::to_string(getpid()) + "-" +
-                                std::to_string(counter++) + ".so"))
-      .string();
+  std::string path = (fs::path(cacheDir) / (stem + "-XXXXXX.so")).string();
+  int fd = mkstemps(path.data(), 3);
+  if (fd < 0) throw PluginError(file, "cannot create a copy in " + cacheDir);
+  close(fd);
+  return path;
 }
 
 }  // namespace
