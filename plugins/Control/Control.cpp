@@ -98,7 +98,14 @@ struct Control : relact::ActivityS {
     qdr_ = Eigen::VectorXd::Zero(r.dof());
   }
 
+  /// Ctrl+C (SPEC §4): stop where the arm is and stay aborted until the fact is removed.
+  void interruptHandler(int signum) override {
+    robot().setReference(robot().state().q, Eigen::VectorXd());
+    relact::ActivityS::interruptHandler(signum);
+  }
+
   void activitySpinnerStep(double dt) override {
+    if (statenum == relact::ABORT) return;
     relact::Robot& r = robot();
     const relact::KinematicModel& m = r.model();
     const Eigen::VectorXd q = r.state().q;

@@ -59,7 +59,14 @@ struct RunTrajectory : relact::ActivityS {
         fmt(traj_.duration()) + " s)");
   }
 
+  /// Ctrl+C (SPEC §4): stop where the arm is and stay aborted until the fact is removed.
+  void interruptHandler(int signum) override {
+    robot().setReference(robot().state().q, Eigen::VectorXd());
+    relact::ActivityS::interruptHandler(signum);
+  }
+
   void activitySpinnerStep(double) override {
+    if (statenum == relact::ABORT) return;
     relact::Robot& r = robot();
     const Eigen::VectorXd q = r.state().q;
     const auto& joints = r.model().jointNames();

@@ -112,6 +112,25 @@ TEST_CASE("qItself: joint-space target") {
   CHECK((r.state().q - target).cwiseAbs().maxCoeff() <= 0.01);
 }
 
+TEST_CASE("Ctrl+C: the arm stops where it is and the controller stays aborted") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  const Eigen::VectorXd q0 = r.state().q;
+  h.fact("(Control qItself){ target=[0.5,-0.2,0.1,-1.5,0.2,1.2,0.3] tol=.01 }");
+  h.runFor(0.3);
+  REQUIRE(h.isTrue("(running Control qItself)"));
+  const double moved = (r.state().q - q0).cwiseAbs().maxCoeff();
+  h.interrupt();
+  h.tick();
+  CHECK(h.isTrue("(abort Control qItself)"));
+  const Eigen::VectorXd stopped = r.state().q;
+  h.runFor(3.0);  // long enough to have converged, had it gone on
+  CHECK(h.isTrue("(abort Control qItself)"));
+  CHECK_FALSE(h.isTrue("(conv Control qItself)"));
+  CHECK(moved > 0.05);
+  CHECK((r.state().q - stopped).cwiseAbs().maxCoeff() < 0.05);
+}
+
 TEST_CASE("invalid facts are errors with a message") {
   Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
   h.fact("(Control pos endeff nothing)");

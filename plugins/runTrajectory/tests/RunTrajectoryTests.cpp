@@ -209,6 +209,22 @@ TEST_CASE("a short smooth trajectory converges with the robot near its end") {
   CHECK((r.state().q - qEnd).cwiseAbs().maxCoeff() < 0.05);
 }
 
+TEST_CASE("Ctrl+C: the arm stops where it is and runTrajectory stays aborted") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  relact::Robot& r = *h.world()->robot();
+  writeFile(h.outputDir() + "/trajectory.dat", smoothTrajectory(r, 0.8, 2.0, 50));
+  h.fact("(runTrajectory)");
+  h.runFor(1.0);
+  h.interrupt();
+  h.tick();
+  CHECK(h.isTrue("(abort runTrajectory)"));
+  const Eigen::VectorXd stopped = r.state().q;
+  h.runFor(2.5);  // past the file's end
+  CHECK(h.isTrue("(abort runTrajectory)"));
+  CHECK_FALSE(h.isTrue("(conv runTrajectory)"));
+  CHECK((r.state().q - stopped).cwiseAbs().maxCoeff() < 0.05);
+}
+
 TEST_CASE("a fixed box in the way is moveerr") {
   Harness h(scenario(wallInPath(0.6)), {RUNTRAJECTORY_PLUGIN}, options());
   relact::Robot& r = *h.world()->robot();
