@@ -51,6 +51,8 @@ find_package(Threads REQUIRED)
 if(RELACT_BUILD_TESTS)
   find_package(doctest REQUIRED)
   enable_testing()
+else()
+  find_package(doctest QUIET)  # the plugin test harness is built (and installed) when found
 endif()
 
 include(cmake/RelactAddActivity.cmake)

@@ -11,7 +11,7 @@ install(TARGETS relact_sdk EXPORT relactTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT relactTargets NAMESPACE relact:: DESTINATION ${RELACT_PACKAGE_INSTALL_DIR})
 export(EXPORT relactTargets NAMESPACE relact:: FILE ${RELACT_PACKAGE_BUILD_DIR}/relactTargets.cmake)
-# relact::testing (sdk/testing) exists only with RELACT_BUILD_TESTS; the package's config
+# relact::testing (sdk/testing) exists only when doctest was found; the package's config
 # offers it as the component `testing`, which also needs doctest.
 if(TARGET relact_testing)
   install(EXPORT relactTestingTargets NAMESPACE relact:: DESTINATION ${RELACT_PACKAGE_INSTALL_DIR})

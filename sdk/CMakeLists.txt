@@ -9,6 +9,6 @@ target_compile_features(relact_sdk PUBLIC cxx_std_17)
 set_target_properties(relact_sdk PROPERTIES EXPORT_NAME sdk OUTPUT_NAME relact_sdk
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/testing/CMakeLists.txt AND RELACT_BUILD_TESTS)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/testing/CMakeLists.txt AND doctest_FOUND)
   add_subdirectory(testing)
 endif()
