@@ -66,11 +66,15 @@ struct PauseSample {
   double worstTick;  ///< the longest tick between request and swap
 };
 
-PauseSample reloadOnce(Kernel& kernel) {
+/// `idle` > 0: sleep that long between ticks, as a realtime kernel does at its rate, so that the
+/// reloader's work (load, unload) runs between ticks as it does in a real session; 0: ticks back
+/// to back, so on one core every bit of the reloader's work lands inside some tick.
+PauseSample reloadOnce(Kernel& kernel, double idle) {
   std::uint64_t before = kernel.reloads();
   kernel.requestReload("Noop");
   PauseSample s{0.0, 0.0};
   while (kernel.reloads() == before || kernel.reloadPending()) {
+    if (idle > 0) std::this_thread::sleep_for(std::chrono::duration<double>(idle));
     double t0 = wallSeconds();
     kernel.tick();
     double d = wallSeconds() - t0;
@@ -120,7 +124,7 @@ int main(int argc, char** argv) {
   kernel.load(loadScenario(scenario.string()));
   plainTicks(kernel, 1000);  // warm up
 
-  std::vector<double> inPlace, bare, ours, tick, restart, swap, worst;
+  std::vector<double> inPlace, bare, ours, tick, restart, swap, worst, pacedSwap, pacedWorst;
   for (int r = 0; r < repeats; ++r) {
     for (int i = 0; i < 40; ++i) {  // alternate A and B
       inPlace.push_back(inPlaceLoadUnload());
@@ -130,18 +134,28 @@ int main(int argc, char** argv) {
     for (double d : plainTicks(kernel, 200)) tick.push_back(d);
     for (int i = 0; i < 20; ++i) {
       restart.push_back(restartTick(kernel));
-      PauseSample s = reloadOnce(kernel);
+      PauseSample s = reloadOnce(kernel, 0.0);
       swap.push_back(s.swapTick);
       worst.push_back(s.worstTick);
+      PauseSample paced = reloadOnce(kernel, 0.01);
+      pacedSwap.push_back(paced.swapTick);
+      pacedWorst.push_back(paced.worstTick);
     }
   }
   std::printf("10 live instances, %zu reloads, %zu loads\n", swap.size(), ours.size());
   std::printf("plain tick (median):                 %8.1f us\n", 1e6 * median(tick));
   std::printf("tick that starts 10 instances (med): %8.1f us   (baseline)\n",
               1e6 * median(restart));
-  std::printf("tick that swaps the build (median):  %8.1f us   max %8.1f us\n", 1e6 * median(swap),
+  std::printf("paced at 100 Hz, as in a realtime run:\n");
+  std::printf("  tick that swaps the build (median):%8.1f us   max %8.1f us\n",
+              1e6 * median(pacedSwap), 1e6 * *std::max_element(pacedSwap.begin(), pacedSwap.end()));
+  std::printf("  longest tick while reloading (med):%8.1f us   max %8.1f us\n",
+              1e6 * median(pacedWorst),
+              1e6 * *std::max_element(pacedWorst.begin(), pacedWorst.end()));
+  std::printf("ticks back to back (the reloader's work lands in ticks):\n");
+  std::printf("  tick that swaps the build (median):%8.1f us   max %8.1f us\n", 1e6 * median(swap),
               1e6 * *std::max_element(swap.begin(), swap.end()));
-  std::printf("longest tick while reloading (med):  %8.1f us   max %8.1f us\n", 1e6 * median(worst),
+  std::printf("  longest tick while reloading (med):%8.1f us   max %8.1f us\n", 1e6 * median(worst),
               1e6 * *std::max_element(worst.begin(), worst.end()));
   std::printf("bare Boost.DLL load+unload in place:  %8.1f us\n", 1e6 * median(inPlace));
   std::printf("bare Boost.DLL copy+load+unload:     %8.1f us\n", 1e6 * median(bare));

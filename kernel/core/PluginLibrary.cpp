@@ -1,11 +1,13 @@
 #include "core/PluginLibrary.h"
 
-#include <cstdlib>
+#include <link.h>
+#include <unistd.h>
+
 #include <boost/dll/library_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 namespace relact::internal {
 namespace fs = std::filesystem;
@@ -37,6 +39,27 @@ std::string uniqueCopyPath(const std::string& file, const std::string& cacheDir)
   return path;
 }
 
+int touchSegments(dl_phdr_info* info, size_t, void* data) {
+  const std::string& path = *static_cast<const std::string*>(data);
+  if (!info->dlpi_name || path != info->dlpi_name) return 0;
+  const long page = sysconf(_SC_PAGESIZE);
+  for (int i = 0; i < info->dlpi_phnum; ++i) {
+    const ElfW(Phdr)& segment = info->dlpi_phdr[i];
+    if (segment.p_type != PT_LOAD) continue;
+    auto begin = (info->dlpi_addr + segment.p_vaddr) / page * page;
+    auto end = info->dlpi_addr + segment.p_vaddr + segment.p_memsz;
+    for (auto a = begin; a < end; a += page) (void)*reinterpret_cast<const volatile char*>(a);
+  }
+  return 1;
+}
+
+/// Maps every page of a freshly loaded library now, on the loading thread: otherwise the first
+/// calls into the new build take their page faults on the spinner (about 10 µs each in a VM).
+void touchMappedPages(const std::string& loadedPath) {
+  std::string path = loadedPath;
+  dl_iterate_phdr(touchSegments, &path);
+}
+
 }  // namespace
 
 PluginLibrary::PluginLibrary(const std::string& file, const std::string& cacheDir)
@@ -48,8 +71,8 @@ PluginLibrary::PluginLibrary(const std::string& file, const std::string& cacheDi
   copy_ = uniqueCopyPath(file, cacheDir);
   fs::copy_file(file, copy_, fs::copy_options::overwrite_existing);
   try {
-    handle_->library.load(copy_.c_str(), boost::dll::load_mode::rtld_now |
-                                             boost::dll::load_mode::rtld_local);
+    handle_->library.load(copy_.c_str(),
+                          boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
     fs::remove(copy_);
     throw PluginError(file, std::string("cannot be loaded: ") + e.what());
@@ -72,6 +95,7 @@ PluginLibrary::PluginLibrary(const std::string& file, const std::string& cacheDi
     fs::remove(copy_);
     throw PluginError(file, "no activity factory could be resolved");
   }
+  touchMappedPages(copy_);
 }
 
 PluginLibrary::~PluginLibrary() {

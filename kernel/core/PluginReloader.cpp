@@ -3,6 +3,8 @@
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <sys/inotify.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -109,6 +111,9 @@ void PluginReloader::wake() {
 }
 
 void PluginReloader::loop() {
+  // Lowest priority: on a busy core the scheduler would otherwise run a load or an unload the
+  // moment it is requested, inside the spinner's tick.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
   while (true) {
     int timeoutMs = -1;
     {
