@@ -94,9 +94,10 @@ double restartTick(Kernel& kernel) {
   return wallSeconds() - t0;
 }
 
-std::vector<double> plainTicks(Kernel& kernel, int n) {
+std::vector<double> plainTicks(Kernel& kernel, int n, double idle = 0.0) {
   std::vector<double> out;
   for (int i = 0; i < n; ++i) {
+    if (idle > 0) std::this_thread::sleep_for(std::chrono::duration<double>(idle));
     double t0 = wallSeconds();
     kernel.tick();
     out.push_back(wallSeconds() - t0);
@@ -124,7 +125,8 @@ int main(int argc, char** argv) {
   kernel.load(loadScenario(scenario.string()));
   plainTicks(kernel, 1000);  // warm up
 
-  std::vector<double> inPlace, bare, ours, tick, restart, swap, worst, pacedSwap, pacedWorst;
+  std::vector<double> inPlace, bare, ours, tick, pacedTick, restart, swap, worst, pacedSwap,
+      pacedWorst;
   for (int r = 0; r < repeats; ++r) {
     for (int i = 0; i < 40; ++i) {  // alternate A and B
       inPlace.push_back(inPlaceLoadUnload());
@@ -132,6 +134,7 @@ int main(int argc, char** argv) {
       ours.push_back(pluginLoadUnload(kernel.plugins()));
     }
     for (double d : plainTicks(kernel, 200)) tick.push_back(d);
+    for (double d : plainTicks(kernel, 50, 0.01)) pacedTick.push_back(d);
     for (int i = 0; i < 20; ++i) {
       restart.push_back(restartTick(kernel));
       PauseSample s = reloadOnce(kernel, 0.0);
@@ -147,6 +150,8 @@ int main(int argc, char** argv) {
   std::printf("tick that starts 10 instances (med): %8.1f us   (baseline)\n",
               1e6 * median(restart));
   std::printf("paced at 100 Hz, as in a realtime run:\n");
+  std::printf("  plain tick (median):               %8.1f us   (baseline)\n",
+              1e6 * median(pacedTick));
   std::printf("  tick that swaps the build (median):%8.1f us   max %8.1f us\n",
               1e6 * median(pacedSwap), 1e6 * *std::max_element(pacedSwap.begin(), pacedSwap.end()));
   std::printf("  longest tick while reloading (med):%8.1f us   max %8.1f us\n",

@@ -1,6 +1,5 @@
 #include "core/PluginLibrary.h"
 
-#include <link.h>
 #include <unistd.h>
 
 #include <boost/dll/library_info.hpp>
@@ -39,27 +38,6 @@ std::string uniqueCopyPath(const std::string& file, const std::string& cacheDir)
   return path;
 }
 
-int touchSegments(dl_phdr_info* info, size_t, void* data) {
-  const std::string& path = *static_cast<const std::string*>(data);
-  if (!info->dlpi_name || path != info->dlpi_name) return 0;
-  const long page = sysconf(_SC_PAGESIZE);
-  for (int i = 0; i < info->dlpi_phnum; ++i) {
-    const ElfW(Phdr)& segment = info->dlpi_phdr[i];
-    if (segment.p_type != PT_LOAD) continue;
-    auto begin = (info->dlpi_addr + segment.p_vaddr) / page * page;
-    auto end = info->dlpi_addr + segment.p_vaddr + segment.p_memsz;
-    for (auto a = begin; a < end; a += page) (void)*reinterpret_cast<const volatile char*>(a);
-  }
-  return 1;
-}
-
-/// Maps every page of a freshly loaded library now, on the loading thread: otherwise the first
-/// calls into the new build take their page faults on the spinner (about 10 µs each in a VM).
-void touchMappedPages(const std::string& loadedPath) {
-  std::string path = loadedPath;
-  dl_iterate_phdr(touchSegments, &path);
-}
-
 }  // namespace
 
 PluginLibrary::PluginLibrary(const std::string& file, const std::string& cacheDir)
@@ -95,7 +73,6 @@ PluginLibrary::PluginLibrary(const std::string& file, const std::string& cacheDi
     fs::remove(copy_);
     throw PluginError(file, "no activity factory could be resolved");
   }
-  touchMappedPages(copy_);
 }
 
 PluginLibrary::~PluginLibrary() {
