@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include "common/InputError.h"
@@ -135,7 +136,11 @@ void Kernel::advanceClock() {
   ++tickCount_;
   double t = static_cast<double>(tickCount_) * dt();
   if (scenario_.kernel.clock == ClockMode::Realtime) {
-    if (tickCount_ == 1) wallStart_ = wallSeconds() - dt();
+    if (tickCount_ == 1) {
+      wallStart_ = wallSeconds() - dt();
+      // The default timer slack (50 µs) is added to every sleep of the spinner's thread.
+      prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+    }
     double deadline = wallStart_ + t;
     double now = wallSeconds();
     if (now < deadline)
