@@ -25,33 +25,18 @@ struct ContactSensor : relact::ActivityS {
     std::set<std::string> now;
     for (const auto& c : world().contacts())
       if (reports(c)) now.insert("(contact " + c.bodyA + " " + c.bodyB + ")");
-    for (const auto& tuple : asserted_)
-      if (!now.count(tuple)) removeFact(tuple);
-    for (const auto& tuple : now)
-      if (!asserted_.count(tuple)) setFact(tuple);
-    asserted_ = std::move(now);
+    contacts_.sync(now);
   }
 
-  ~ContactSensor() override {
-    // After its fact was removed the kernel lets the destructor remove what it asserted (on a
-    // restart for new parameters or a reload they stay, for the new instance to adopt).
-    // Nothing may escape a destructor.
-    try {
-      for (const auto& tuple : asserted_) removeFact(tuple);
-    } catch (const std::exception& e) {
-      log(name() + ": could not remove its facts: " + e.what(), relact::LogLevel::Warning);
-    }
-  }
+  ~ContactSensor() override { contacts_.removeAll(); }
 
  private:
   /// The sensor owns the contact facts of the links and objects it watches: after a hot reload
   /// (or a fact written by hand) it takes over what is there, so that it removes what ends.
   void adoptExistingFacts() {
     for (const auto& link : params_.links)
-      for (const auto& object : params_.objects) {
-        const std::string tuple = "(contact " + link + " " + object + ")";
-        if (isTrue(tuple)) asserted_.insert(tuple);
-      }
+      for (const auto& object : params_.objects)
+        contacts_.adopt("(contact " + link + " " + object + ")");
   }
 
   /// Link-object contacts that pass the filters; object-object contacts are not the robot's.
@@ -64,7 +49,7 @@ struct ContactSensor : relact::ActivityS {
   }
 
   relact::internal::ContactParams params_;
-  std::set<std::string> asserted_;
+  relact::OwnedFacts contacts_{*this};
 };
 
 RELACT_REGISTER_ACTIVITY(ContactSensor, "ContactSensor")

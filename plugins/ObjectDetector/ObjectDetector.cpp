@@ -46,14 +46,8 @@ struct ObjectDetector : relact::ActivityS {
   }
 
   ~ObjectDetector() override {
-    // After its fact was removed the kernel lets the destructor remove what it asserted (on a
-    // restart for new parameters or a reload they stay, for the new instance to adopt).
-    // Nothing may escape a destructor.
-    try {
-      for (const auto& tuple : asserted_) removeFact(tuple);
-    } catch (const std::exception& e) {
-      log(name() + ": could not remove its facts: " + e.what(), relact::LogLevel::Warning);
-    }
+    readings_.removeAll();
+    on_.removeAll();
   }
 
  private:
@@ -61,17 +55,9 @@ struct ObjectDetector : relact::ActivityS {
   /// written by hand) it takes over what is there, so that it also removes what ends.
   void adoptExistingFacts() {
     for (const auto& o : params_.objects) {
-      for (const char* predicate : {"object", "pose"}) {
-        const std::string tuple = "(" + std::string(predicate) + " " + o + ")";
-        if (isTrue(tuple)) asserted_.insert(tuple);
-      }
-      for (const auto& other : params_.objects) {
-        const std::string tuple = "(on " + o + " " + other + ")";
-        if (isTrue(tuple)) {
-          asserted_.insert(tuple);
-          on_.insert(tuple);
-        }
-      }
+      for (const char* predicate : {"object", "pose"})
+        readings_.adopt("(" + std::string(predicate) + " " + o + ")");
+      for (const auto& other : params_.objects) on_.adopt("(on " + o + " " + other + ")");
     }
   }
 
@@ -80,8 +66,8 @@ struct ObjectDetector : relact::ActivityS {
     for (const auto& o : world().objects())
       if (detects(o.name)) seen.push_back(o);
     for (const auto& o : seen) {
-      assertFact("(object " + o.name + ")", "");
-      assertFact("(pose " + o.name + ")", "{ pos=" + vectorText(noisy(o)) + " }");
+      readings_.set("(object " + o.name + ")");
+      readings_.set("(pose " + o.name + ")", "{ pos=" + vectorText(noisy(o)) + " }");
     }
     updateOn(seen);
   }
@@ -92,10 +78,7 @@ struct ObjectDetector : relact::ActivityS {
       for (const auto& y : seen)
         if (x.name != y.name && relact::internal::restsOn(x, y, params_.onTolerance))
           now.insert("(on " + x.name + " " + y.name + ")");
-    for (const auto& tuple : on_)
-      if (!now.count(tuple)) retractFact(tuple);
-    for (const auto& tuple : now) assertFact(tuple, "");
-    on_ = std::move(now);
+    on_.sync(now);
   }
 
   Eigen::Vector3d noisy(const relact::ObjectInfo& o) {
@@ -111,22 +94,12 @@ struct ObjectDetector : relact::ActivityS {
            params_.objects.end();
   }
 
-  void assertFact(const std::string& tuple, const std::string& parameters) {
-    setFact(parameters.empty() ? tuple : tuple + parameters);
-    asserted_.insert(tuple);
-  }
-
-  void retractFact(const std::string& tuple) {
-    removeFact(tuple);
-    asserted_.erase(tuple);
-  }
-
   relact::internal::DetectorParams params_;
   std::mt19937_64 random_;
   std::normal_distribution<double> gaussian_{0.0, 1.0};
   double nextUpdate_ = 0.0;
-  std::set<std::string> asserted_;
-  std::set<std::string> on_;
+  relact::OwnedFacts readings_{*this};  ///< (object X), (pose X)
+  relact::OwnedFacts on_{*this};        ///< (on X Y)
 };
 
 RELACT_REGISTER_ACTIVITY(ObjectDetector, "ObjectDetector")

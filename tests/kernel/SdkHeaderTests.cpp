@@ -12,7 +12,7 @@ TEST_CASE("SDK headers include only the standard library and Eigen") {
   const std::set<std::string> standard = {
       "algorithm", "atomic", "chrono", "cmath", "condition_variable", "cstddef", "cstdint", "exception",
       "functional", "initializer_list", "map", "memory", "mutex", "optional", "sstream", "stdexcept",
-      "string", "string_view", "thread", "type_traits", "utility", "variant", "vector"};
+      "set", "string", "string_view", "thread", "type_traits", "utility", "variant", "vector"};
   std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
   int headers = 0;
   for (const auto& entry : fs::directory_iterator(std::string(SOURCE_DIR) + "/sdk/include/relact")) {

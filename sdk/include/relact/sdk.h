@@ -5,6 +5,7 @@
 #include "relact/ActivityException.h"
 #include "relact/ActivityS.h"
 #include "relact/KinematicModel.h"
+#include "relact/OwnedFacts.h"
 #include "relact/Params.h"
 #include "relact/Registration.h"
 #include "relact/Shapes.h"
