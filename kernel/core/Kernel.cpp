@@ -97,7 +97,12 @@ void Kernel::load(const Scenario& scenario) {
   if (options_.watchPlugins) {
     std::vector<std::string> files;
     for (const auto& [file, types] : loader_.files()) files.push_back(file);
-    for (const std::string& problem : reloader_.watch(files)) logger_.warning("plugins", problem);
+    std::vector<std::string> existing;  // a missing folder is refused above already
+    std::error_code ec;
+    for (const std::string& f : folders)
+      if (fs::is_directory(f, ec)) existing.push_back(f);
+    for (const std::string& problem : reloader_.watch(files, existing))
+      logger_.warning("plugins", problem);
   }
   chainer_ = std::make_unique<ForwardChainer>(scenario_.rules, scenario_.kernel.maxChainIterations);
   eventFired_.assign(scenario_.events.size(), false);

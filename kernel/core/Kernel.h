@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -129,6 +130,7 @@ class Kernel {
   std::string reloadTarget(const std::string& name) const;
   void applyReload(PreparedReload& prepared);
   void refuseReload(const std::string& file, const std::string& reason);
+  void startWaitingActivities(const std::string& file, const std::set<std::string>& types);
   void finishRestarts();
   void restart(const std::string& key);
   bool matchesAny(const Fact& fact, const std::vector<Fact>& patterns) const;

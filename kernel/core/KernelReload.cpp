@@ -7,6 +7,7 @@
 
 #include "core/Kernel.h"
 #include "core/WallClock.h"
+#include "relational/FactParser.h"
 
 namespace relact::internal {
 namespace fs = std::filesystem;
@@ -98,6 +99,7 @@ void Kernel::applyReload(PreparedReload& prepared) {
   prepared.library.reset();  // the registry holds it now; the old build goes with its last user
   state_.apply(pluginErrorFact(prepared.file, "", true));
   reloads_.fetch_add(1);
+  if (oldTypes.empty()) return startWaitingActivities(prepared.file, newTypes);
   logger_.info("plugins", "reloaded " + prepared.file + "; restarting " +
                               std::to_string(affected.size()) + " live instances");
   double deadline = wallSeconds() + options_.workerStopTimeout;
@@ -108,6 +110,21 @@ void Kernel::applyReload(PreparedReload& prepared) {
       restarting_[key] = deadline;
   }
   if (oldBuild) reloader_.dispose(std::move(oldBuild));
+}
+
+void Kernel::startWaitingActivities(const std::string& file, const std::set<std::string>& types) {
+  // A plugin new to this run: facts that name its types were waiting for it.
+  std::vector<Fact> waiting;
+  for (const std::string& type : types) {
+    std::vector<std::string> pattern{type};
+    for (std::size_t arity = 1; arity <= 16; ++arity, pattern.push_back("_"))
+      for (const std::string& text : state_.query(pattern))
+        waiting.push_back(parseFact(text, "reload"));
+  }
+  logger_.info("plugins", "loaded " + file + ", new to this run; starting " +
+                              std::to_string(waiting.size()) + " waiting activities");
+  for (const Fact& fact : waiting)
+    if (!hosts_.count(fact.tupleString())) startActivity(fact);
 }
 
 void Kernel::finishRestarts() {

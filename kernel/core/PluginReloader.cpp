@@ -50,27 +50,36 @@ void PluginReloader::ensureThread() {
   thread_ = std::thread([this] { loop(); });
 }
 
-std::vector<std::string> PluginReloader::watch(const std::vector<std::string>& files) {
+std::vector<std::string> PluginReloader::watch(const std::vector<std::string>& files,
+                                               const std::vector<std::string>& folders) {
   std::vector<std::string> problems;
   std::lock_guard<std::mutex> lock(mutex_);
   ensureThread();
   for (const std::string& file : files) {
     std::string path = absolutePath(file);
-    std::string folder = fs::path(path).parent_path().string();
     watched_[path] = file;
-    bool known = false;
-    for (const auto& [wd, dir] : watchedFolders_) known = known || dir == folder;
-    if (known) continue;
-    // A rebuild may replace the file (new inode), so the folder is watched, not the file.
-    int wd = inotify_ < 0 ? -1
-                          : inotify_add_watch(inotify_, folder.c_str(),
-                                              IN_CLOSE_WRITE | IN_MODIFY | IN_MOVED_TO | IN_CREATE);
-    if (wd < 0)
-      problems.push_back(folder + ": cannot watch for plugin changes: " + std::strerror(errno));
-    else
-      watchedFolders_[wd] = folder;
+    addFolderWatch(fs::path(path).parent_path().string(), problems);
+  }
+  for (const std::string& folder : folders) {
+    std::string path = absolutePath(folder);
+    if (addFolderWatch(path, problems)) newPluginFolders_.insert(path);
   }
   return problems;
+}
+
+bool PluginReloader::addFolderWatch(const std::string& folder, std::vector<std::string>& problems) {
+  for (const auto& [wd, dir] : watchedFolders_)
+    if (dir == folder) return true;
+  // A rebuild may replace the file (new inode), so the folder is watched, not the file.
+  int wd = inotify_ < 0 ? -1
+                        : inotify_add_watch(inotify_, folder.c_str(),
+                                            IN_CLOSE_WRITE | IN_MODIFY | IN_MOVED_TO | IN_CREATE);
+  if (wd < 0) {
+    problems.push_back(folder + ": cannot watch for plugin changes: " + std::strerror(errno));
+    return false;
+  }
+  watchedFolders_[wd] = folder;
+  return true;
 }
 
 void PluginReloader::request(const std::string& file) {
@@ -159,8 +168,12 @@ void PluginReloader::drainFileEvents() {
       p += sizeof(inotify_event) + event->len;
       auto folder = watchedFolders_.find(event->wd);
       if (folder == watchedFolders_.end() || event->len == 0) continue;
-      auto file = watched_.find((fs::path(folder->second) / event->name).string());
-      if (file != watched_.end()) changedAt_[file->second] = wallSeconds();
+      fs::path path = fs::path(folder->second) / event->name;
+      auto file = watched_.find(path.string());
+      if (file != watched_.end())
+        changedAt_[file->second] = wallSeconds();
+      else if (path.extension() == ".so" && newPluginFolders_.count(folder->second))
+        changedAt_[path.string()] = wallSeconds();  // a plugin new to this run
     }
   }
 }

@@ -28,9 +28,10 @@ class PluginReloader {
   PluginReloader(const PluginReloader&) = delete;
   PluginReloader& operator=(const PluginReloader&) = delete;
 
-  /// Reloads these files whenever they change on disk. Returns the folders that cannot be
-  /// watched, with the reason.
-  std::vector<std::string> watch(const std::vector<std::string>& files);
+  /// Reloads these files whenever they change on disk, and loads a plugin file (*.so) that
+  /// appears in one of `folders`. Returns the folders that cannot be watched, with the reason.
+  std::vector<std::string> watch(const std::vector<std::string>& files,
+                                 const std::vector<std::string>& folders);
   /// Loads a build of `file` now (no debounce). Safe from any thread.
   void request(const std::string& file);
   /// Drops a build on the reloader thread, so that its dlclose does not pause the spinner.
@@ -43,6 +44,7 @@ class PluginReloader {
 
  private:
   void ensureThread();
+  bool addFolderWatch(const std::string& folder, std::vector<std::string>& problems);
   void loop();
   void drainFileEvents();
   std::vector<std::string> dueFiles();
@@ -55,6 +57,7 @@ class PluginReloader {
   int wakeFd_ = -1;
   std::map<int, std::string> watchedFolders_;   ///< inotify watch descriptor → folder
   std::map<std::string, std::string> watched_;  ///< absolute path → the loader's name for it
+  std::set<std::string> newPluginFolders_;      ///< where a new *.so is loaded too
   std::map<std::string, double> changedAt_;     ///< files changed, by wall time of last change
   mutable std::mutex mutex_;
   std::vector<std::string> requests_;

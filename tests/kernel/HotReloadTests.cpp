@@ -218,6 +218,32 @@ TEST_CASE("reload: a changed plugin file is reloaded once it has been quiet for 
   CHECK(rig.kernel.reloads() == 1);
 }
 
+TEST_CASE("reload: a plugin new to the run is loaded when it appears; waiting facts start") {
+  fs::path dir = freshDir("newplugin");
+  std::ofstream(dir / "scenario.yaml") << "kernel: { rate_hz: 100 }\nfacts: ['(Versioned a)']\n";
+  KernelOptions options;
+  options.loadBundledPlugins = false;
+  options.pluginFolders = {dir.string()};
+  options.watchPlugins = true;
+  options.reloadDebounce = 0.1;
+  options.logStream = nullptr;
+  Kernel kernel(options);
+  kernel.load(loadScenario((dir / "scenario.yaml").string()));
+  kernel.tick();
+  CHECK_FALSE(kernel.isTrue("(running Versioned a)"));  // no plugin provides Versioned yet
+  install(VERSIONED_V1, dir / "Versioned.so");
+  double end = wallSeconds() + 10;
+  while (!kernel.isTrue("(running Versioned a)") && wallSeconds() < end) {
+    kernel.tick();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  CHECK(kernel.isTrue("(running Versioned a)"));
+  CHECK(kernel.query("(built Versioned a)") ==
+        std::vector<std::string>{"(built Versioned a){ build=1 }"});
+  kernel.shutdown();
+  fs::remove_all(dir);
+}
+
 TEST_CASE("reload: a worker that ignores the stop request is marked ERROR; unload is deferred") {
   KernelOptions options;
   options.workerStopTimeout = 0.2;
