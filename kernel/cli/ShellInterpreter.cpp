@@ -19,6 +19,8 @@ const char* const kShellHelp =
     "  state                     print every fact\n"
     "  plugins                   activity types, the files that provide them, refused files\n"
     "  reload NAME               load a new build of a plugin (an activity type or file stem)\n"
+    "  wait (conv Timer t) [S]   until a matching fact holds (printed), S kernel seconds pass\n"
+    "                            (default 30) or Ctrl+C: for piped commands\n"
     "  hide (pose _)             leave matching fact changes out of the timeline (hide: list)\n"
     "  show (pose _)             print them again\n"
     "  help                      this text\n"
@@ -79,6 +81,8 @@ ShellInterpreter::Next ShellInterpreter::runCommand(const std::string& line) {
   if (word == "quit" || word == "exit") return Next::Quit;
   if (word == "reload")
     reload(rest);
+  else if (word == "wait")
+    waitFor(rest);
   else if (word == "hide")
     hide(rest);
   else if (word == "show")
@@ -175,12 +179,49 @@ void ShellInterpreter::reload(const std::string& name) {
     error("reload of " + name + " refused; the old build keeps running (see the log above)");
 }
 
+void ShellInterpreter::waitFor(const std::string& argument) {
+  const auto close = argument.rfind(')');
+  if (argument.empty() || argument[0] != '(' || close == std::string::npos) {
+    error("wait needs a pattern in parentheses and optional seconds: wait (conv Timer t) 10");
+    return;
+  }
+  const std::string pattern = argument.substr(0, close + 1);
+  const std::string secondsText = trimmed(argument.substr(close + 1));
+  double seconds = 30.0;
+  try {
+    std::size_t used = 0;
+    if (!secondsText.empty()) seconds = std::stod(secondsText, &used);
+    if (used != secondsText.size() || !(seconds >= 0)) throw std::invalid_argument(secondsText);
+  } catch (const std::exception&) {
+    error("wait: '" + secondsText + "' is not a number of seconds");
+    return;
+  }
+  if (!parsePattern(pattern)) return;
+  const double deadline = kernel_.time() + seconds;
+  const std::uint64_t interrupts = kernel_.interruptsHandled();
+  std::vector<std::string> found = kernel_.query(pattern);
+  while (found.empty() && kernelRunning_() && kernel_.time() < deadline &&
+         kernel_.interruptsHandled() == interrupts) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    printKernelOutput_();
+    found = kernel_.query(pattern);
+  }
+  printKernelOutput_();
+  for (const std::string& f : found) std::fprintf(out_, "%s\n", f.c_str());
+  if (!found.empty()) return;
+  if (kernel_.interruptsHandled() != interrupts)
+    error("wait: interrupted");
+  else
+    error("wait: no " + pattern + " after " + secondsText + (secondsText.empty() ? "30" : "") +
+          " s");
+}
+
 std::vector<std::string> ShellInterpreter::completions(const std::string& line, int start,
                                                        const std::string& word) const {
   std::set<std::string> words;
   const bool firstWord = line.find_first_not_of(" \t") >= static_cast<std::size_t>(start);
   if (firstWord) {
-    words.insert({"state", "plugins", "reload", "hide", "show", "help", "quit", "exit"});
+    words.insert({"state", "plugins", "reload", "wait", "hide", "show", "help", "quit", "exit"});
   } else {
     for (const ActivityType& t : kernel_.pluginTypes()) words.insert(t.name);
     for (const std::string& text : kernel_.facts())

@@ -37,6 +37,9 @@ class ShellInterpreter {
   void printState();
   void printPlugins();
   void reload(const std::string& name);
+  /// `wait (conv Timer t) [SECONDS]`: until a matching fact holds, SECONDS of kernel time pass
+  /// (default 30) or Ctrl+C.
+  void waitFor(const std::string& argument);
   void hide(const std::string& pattern);
   void show(const std::string& pattern);
   /// parseFact of a pattern typed with or without parentheses; prints the error if malformed.

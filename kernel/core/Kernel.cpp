@@ -289,6 +289,7 @@ void Kernel::retryZombies() {
 void Kernel::handleInterrupts() {
   int pending = interruptRequests_.exchange(0);
   if (pending == 0) return;
+  interruptsHandled_.fetch_add(1);
   double now = wallSeconds();
   if (pending > 1 || now - lastInterruptWall_ < 2.0) {
     logger_.info("kernel", "second interrupt within 2 s: shutting down");

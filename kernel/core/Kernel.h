@@ -91,6 +91,8 @@ class Kernel {
   /// What SIGINT does: calls interruptHandler(signum) of every live activity. Async-signal-safe:
   /// only counts the request; the kernel thread handles it at the next tick.
   void requestInterrupt() { interruptRequests_.fetch_add(1); }
+  /// Interrupts handled so far (a shell's wait gives up when this changes).
+  std::uint64_t interruptsHandled() const { return interruptsHandled_.load(); }
   /// Hot reload (SPEC §5) of the plugin that provides activity type `name`, or whose file has
   /// the stem or path `name`. The new build is loaded off the kernel thread and swapped in at a
   /// tick boundary; a refused build leaves the old one running and adds
@@ -161,6 +163,7 @@ class Kernel {
   std::uint64_t tickCount_ = 0;
   TickStatistics stats_;
   std::atomic<int> interruptRequests_{0};
+  std::atomic<std::uint64_t> interruptsHandled_{0};
   std::atomic<bool> stopRequested_{false};
   double lastInterruptWall_ = -1e9;
   double wallStart_ = 0.0;

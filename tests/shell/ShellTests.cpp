@@ -312,3 +312,27 @@ TEST_CASE("piped commands: no prompt, no echo; answers and errors in order; exit
   CHECK(errors.find("error: input:8: fact \"(Timer b){ duration=\"") != std::string::npos);
   CHECK(errors.find("relact: stopped: stop requested") != std::string::npos);
 }
+
+TEST_CASE("piped commands: wait blocks until the fact holds, or gives up after its seconds") {
+  const fs::path dir = freshFolder("wait");
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command = "cd '" + kSource + "' && '" + kRelact +
+                              "' shell tests/shell/data/timers.yaml --out '" + dir.string() +
+                              "' < tests/shell/data/wait_commands.txt > '" + out.string() +
+                              "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const std::string text = readText(out);
+  // The answer to wait comes after the timer converged, and the query after it sees the rule's
+  // fact: the wait really waited.
+  const auto conv = text.find("+ (conv Timer w)");
+  const auto answer = text.find("\n(conv Timer w)\n");
+  REQUIRE(conv != std::string::npos);
+  REQUIRE(answer != std::string::npos);
+  CHECK(conv < answer);
+  CHECK(text.find("\n(done w)\n") > answer);
+  const std::string errors = readText(err);
+  CHECK(errors.find("error: input:5: wait: no (never) after 0.2 s") != std::string::npos);
+  CHECK(errors.find("error: input:6: wait needs a pattern in parentheses") != std::string::npos);
+}
