@@ -2,7 +2,8 @@
 //  (a) transitive closure over a chain of N nodes, side by side with CLIPS in the same run;
 //  (b) one fact added and removed, with a chaining run after each, in a state of 100 000 facts
 //      where no rule matches;
-//  (c) the closure again, also reading every change event's Fact (as Kernel::publish does).
+//  (c) the closure again, also reading every change event's text and predicate (as the kernel
+//      does).
 // Usage: relational_bench [--repeats R] [--sizes 100,200,500,1000] [--no-clips] [--clips PATH]
 // Pin it for stable numbers: taskset -c 0 relational_bench
 #include <malloc.h>
@@ -148,8 +149,9 @@ Sample closureOurs(int n, bool measureMemory, bool readEvents = false) {
     // The scheduler drains the change events every tick; their copies are part of the cost.
     std::vector<StateChange> changes = state.takeChanges();
     std::size_t events = changes.size(), symbols = 0;
-    if (readEvents)
-      for (const StateChange& change : changes) symbols += change.fact->symbols.size();
+    if (readEvents)  // what Kernel::publish and Kernel::react read of every event
+      for (const StateChange& change : changes)
+        if (change.fact.predicate() == "path" && change.fact.text().size() > 8) symbols += 3;
     changes = {};
     sample.seconds = seconds(start);
     sample.facts = static_cast<double>(state.size());
@@ -172,9 +174,9 @@ bool closureOursFresh(int n, Sample& sample) {
   std::string command = "/proc/" + std::to_string(getpid()) + "/exe --single " + std::to_string(n);
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return false;
-  bool ok = std::fscanf(pipe, "TIME %lf WARM %lf READ %lf FACTS %lf DERIVED %lf",
-                        &sample.seconds, &sample.warmSeconds, &sample.readSeconds, &sample.facts,
-                        &sample.derived) == 5;
+  bool ok =
+      std::fscanf(pipe, "TIME %lf WARM %lf READ %lf FACTS %lf DERIVED %lf", &sample.seconds,
+                  &sample.warmSeconds, &sample.readSeconds, &sample.facts, &sample.derived) == 5;
   return pclose(pipe) == 0 && ok;
 }
 
@@ -270,8 +272,8 @@ void benchClosure(const std::vector<int>& sizes, int repeats, const std::string&
     std::fflush(stdout);
   }
   std::printf(
-      "\n(c) the same, warm, also reading every change event's fact (as Kernel::publish does;"
-      " the events build their Fact when read)\n");
+      "\n(c) the same, warm, also reading every change event's text and predicate (as "
+      "Kernel::publish and react do, from the events' symbol ids)\n");
   std::printf("%6s | %14s | %13s | %7s\n", "N", "relact+read s", "CLIPS warm s", "warm x");
   for (const ReadRow& row : readRows) {
     std::printf("%6d | %14.4f |", row.n, row.ours);

@@ -1,12 +1,13 @@
 #include "core/Kernel.h"
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
-#include <sys/prctl.h>
-#include <unistd.h>
 
 #include "common/InputError.h"
 #include "core/WallClock.h"
@@ -33,12 +34,18 @@ std::string defaultCacheDir() {
 
 const char* toString(RunOutcome outcome) {
   switch (outcome) {
-    case RunOutcome::Goal: return "goal reached";
-    case RunOutcome::Fail: return "fail fact";
-    case RunOutcome::Timeout: return "timeout";
-    case RunOutcome::Quiescent: return "nothing left to do";
-    case RunOutcome::Interrupted: return "interrupted";
-    case RunOutcome::Stopped: return "stopped";
+    case RunOutcome::Goal:
+      return "goal reached";
+    case RunOutcome::Fail:
+      return "fail fact";
+    case RunOutcome::Timeout:
+      return "timeout";
+    case RunOutcome::Quiescent:
+      return "nothing left to do";
+    case RunOutcome::Interrupted:
+      return "interrupted";
+    case RunOutcome::Stopped:
+      return "stopped";
   }
   return "?";
 }
@@ -57,7 +64,9 @@ Kernel::~Kernel() {
   if (options_.cacheDir.empty()) fs::remove_all(loader_.cacheDir(), ignored);
 }
 
-World* Kernel::world() { return world_.get(); }
+World* Kernel::world() {
+  return world_.get();
+}
 
 KernelServices Kernel::services() {
   KernelServices s;
@@ -73,7 +82,8 @@ KernelServices Kernel::services() {
 void Kernel::load(const Scenario& scenario) {
   scenario_ = scenario;
   if (scenario_.world && !scenario_.world.IsNull()) {
-    std::unique_ptr<SimWorld> sim = SimWorld::create(parseWorldSpec(scenario_.world, scenario_.file));
+    std::unique_ptr<SimWorld> sim =
+        SimWorld::create(parseWorldSpec(scenario_.world, scenario_.file));
     for (const std::string& w : sim->warnings()) logger_.warning("world", w);
     simulation_ = sim.get();
     world_ = std::move(sim);
@@ -112,7 +122,9 @@ void Kernel::load(const Scenario& scenario) {
   settle();
 }
 
-void Kernel::addFact(const std::string& text) { state_.apply(parseFact(text, "addFact")); }
+void Kernel::addFact(const std::string& text) {
+  state_.apply(parseFact(text, "addFact"));
+}
 
 bool Kernel::isTrue(const std::string& text) const {
   return state_.matches(parseFact(withParentheses(text), "isTrue").symbols);
@@ -148,8 +160,7 @@ void Kernel::advanceClock() {
     }
     double deadline = wallStart_ + t;
     double now = wallSeconds();
-    if (now < deadline)
-      std::this_thread::sleep_for(std::chrono::duration<double>(deadline - now));
+    if (now < deadline) std::this_thread::sleep_for(std::chrono::duration<double>(deadline - now));
     stats_.record(std::max(0.0, wallSeconds() - deadline));
   }
   time_.store(t);
@@ -186,8 +197,8 @@ void Kernel::fireScriptedEvents() {
     if (e.fact) {
       state_.apply(*e.fact);
     } else if (!world_) {
-      logger_.error("events", scenario_.file + ":" + std::to_string(e.line) +
-                                  ": cannot move '" + e.moveObject + "': the scenario has no world");
+      logger_.error("events", scenario_.file + ":" + std::to_string(e.line) + ": cannot move '" +
+                                  e.moveObject + "': the scenario has no world");
     } else {
       try {
         simulation_->moveObject(e.moveObject, e.to);
@@ -228,27 +239,33 @@ void Kernel::settle() {
 }
 
 void Kernel::publish(const StateChange& change) {
-  FactEvent event{time_.load(), change.op, toString(change.fact)};
+  // text() and predicate() read the event's symbol ids: a rule run that derives 10^5 facts does
+  // not build a Fact for each of them.
+  FactEvent event{time_.load(), change.op, change.fact.text()};
   for (const FactListener& listener : listeners_) listener(event);
   if (change.op != ChangeOp::Add) return;
-  if (scenario_.goal && matchesAny(change.fact, {*scenario_.goal})) goalSeen_ = true;
-  if (failSeen_.empty() && matchesAny(change.fact, scenario_.fail)) failSeen_ = event.fact;
+  if (scenario_.goal && matches(change.fact, *scenario_.goal)) goalSeen_ = true;
+  if (failSeen_.empty())
+    for (const Fact& pattern : scenario_.fail)
+      if (matches(change.fact, pattern)) failSeen_ = event.fact;
 }
 
-bool Kernel::matchesAny(const Fact& fact, const std::vector<Fact>& patterns) const {
-  for (const Fact& p : patterns) {
-    if (p.symbols.size() != fact.symbols.size()) continue;
-    bool same = true;
-    for (std::size_t i = 0; i < p.symbols.size() && same; ++i)
-      same = p.symbols[i] == "_" || p.symbols[i][0] == '?' || p.symbols[i] == fact.symbols[i];
-    if (same) return true;
+bool Kernel::matches(const ChangedFact& fact, const Fact& pattern) const {
+  if (pattern.symbols.empty()) return false;
+  const std::string& head = pattern.symbols.front();
+  if (head != "_" && head[0] != '?' && head != fact.predicate()) return false;
+  const Fact& f = fact.get();
+  if (pattern.symbols.size() != f.symbols.size()) return false;
+  for (std::size_t i = 0; i < pattern.symbols.size(); ++i) {
+    const std::string& p = pattern.symbols[i];
+    if (p != "_" && p[0] != '?' && p != f.symbols[i]) return false;
   }
-  return false;
+  return true;
 }
 
 void Kernel::react(const StateChange& change) {
+  if (!loader_.find(change.fact.predicate())) return;
   const Fact& fact = change.fact;
-  if (fact.symbols.empty() || !loader_.find(fact.symbols.front())) return;
   std::string key = fact.tupleString();
   if (change.op == ChangeOp::Remove) {
     stopActivity(key);
@@ -335,8 +352,8 @@ RunResult Kernel::run(double timeout, bool untilStopped) {
       result = {RunOutcome::Timeout, "no goal after " + std::to_string(timeout) + " s", time()};
       break;
     }
-    if (!untilStopped && !scenario_.goal && hosts_.empty() && !pendingEvents() && !changedThisTick_ &&
-        tickCount_ > 0) {
+    if (!untilStopped && !scenario_.goal && hosts_.empty() && !pendingEvents() &&
+        !changedThisTick_ && tickCount_ > 0) {
       result = {RunOutcome::Quiescent, "no activity, event or change left", time()};
       break;
     }

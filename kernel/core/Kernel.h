@@ -135,7 +135,8 @@ class Kernel {
   void startWaitingActivities(const std::string& file, const std::set<std::string>& types);
   void finishRestarts();
   void restart(const std::string& key);
-  bool matchesAny(const Fact& fact, const std::vector<Fact>& patterns) const;
+  /// `pattern` with `_` and ?variables, as the goal and fail facts are given.
+  bool matches(const ChangedFact& fact, const Fact& pattern) const;
   KernelServices services();
 
   KernelOptions options_;

@@ -36,6 +36,27 @@ ChangedFact::~ChangedFact() {
   delete fact_.load(std::memory_order_relaxed);
 }
 
+std::string ChangedFact::text() const {
+  if (!batch_ || fact_.load(std::memory_order_acquire)) return toString(get());
+  std::uint32_t begin = batch_->starts[index_], end = batch_->starts[index_ + 1];
+  std::string out = "(";
+  for (std::uint32_t i = begin; i < end; ++i) {
+    if (i > begin) out += ' ';
+    out += batch_->symbols->name(batch_->ids[i]);
+  }
+  return out + ")";
+}
+
+const std::string& ChangedFact::predicate() const {
+  static const std::string kEmpty;
+  if (!batch_ || fact_.load(std::memory_order_acquire)) {
+    const Fact& f = get();
+    return f.symbols.empty() ? kEmpty : f.symbols.front();
+  }
+  std::uint32_t begin = batch_->starts[index_], end = batch_->starts[index_ + 1];
+  return begin == end ? kEmpty : batch_->symbols->name(batch_->ids[begin]);
+}
+
 const Fact& ChangedFact::get() const {
   if (const Fact* built = fact_.load(std::memory_order_acquire)) return *built;
   if (!batch_) {  // moved from

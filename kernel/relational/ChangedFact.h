@@ -24,7 +24,8 @@ struct ChangeBatch {
 
   std::shared_ptr<const SymbolTable> symbols;
   std::vector<SymbolId, HugePageAllocator<SymbolId>> ids;
-  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> starts;  // tuple i is ids[starts[i] .. starts[i + 1])
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>>
+      starts;  // tuple i is ids[starts[i] .. starts[i + 1])
 };
 
 class ChangedFact {
@@ -42,6 +43,10 @@ class ChangedFact {
 
   /// The fact, built on the first call.
   const Fact& get() const;
+  /// toString of the fact; for a tuple of a batch, formatted from its ids without building it.
+  std::string text() const;
+  /// The first symbol (the predicate), without building the fact; "" for an empty fact.
+  const std::string& predicate() const;
   operator const Fact&() const { return get(); }  // NOLINT: reads like the Fact it was
   const Fact* operator->() const { return &get(); }
 

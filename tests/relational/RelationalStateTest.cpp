@@ -145,6 +145,25 @@ TEST_CASE("change events are built when read, also after the state is gone") {
   CHECK(toString(built.fact) == "(x y)");
 }
 
+TEST_CASE("an event's text and predicate, read from its ids, equal the built fact's") {
+  RelationalState state;
+  addAll(state, {"(on a b)", "(on b c){ h=2 }", "(go a)=1.5", "(wide a b c d e)"});
+  state.remove({"on", "a", "b"});
+  std::vector<StateChange> changes = state.takeChanges();
+  std::vector<StateChange> built = changes;  // copies, read through the Fact
+  REQUIRE(changes.size() == 5);
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    CAPTURE(i);
+    CHECK(changes[i].fact.predicate() == changes[i].fact.get().symbols.front());
+    CHECK(built[i].fact.text() == toString(built[i].fact.get()));
+  }
+  std::vector<StateChange> fresh = changes;  // not read yet: text and predicate from the ids
+  CHECK(fresh[0].fact.text() == "(on a b)");
+  CHECK(fresh[1].fact.text() == "(on b c){ h=2 }");
+  CHECK(fresh[2].fact.text() == "(go a)=1.5");
+  CHECK(fresh[4].fact.predicate() == "on");
+}
+
 TEST_CASE("an Add event still pending reports the fact as added, not as it is later") {
   RelationalState state;
   state.add(parseFact("(a b)"));
