@@ -141,7 +141,7 @@ void Kernel::tick() {
   handleReloads();
   waitForWorkersInLockstep();
   advanceClock();
-  if (simulation_) simulation_->advanceTo(time_.load());
+  advanceWorld();
   fireScriptedEvents();
   settle();  // facts added since the last tick start their activities before the step
   stepActivities();
@@ -164,6 +164,23 @@ void Kernel::advanceClock() {
     stats_.record(std::max(0.0, wallSeconds() - deadline));
   }
   time_.store(t);
+}
+
+void Kernel::advanceWorld() {
+  if (!simulation_ || worldFailed_) return;
+  try {
+    simulation_->advanceTo(time_.load());
+  } catch (const std::exception& e) {
+    // A simulation that diverged (Simbody throws on NaN) stops; the kernel and the activities
+    // go on, and a strategy sees (error world).
+    worldFailed_ = true;
+    std::string message = std::string("the simulation failed and stopped: ") + e.what();
+    logger_.error("world", message);
+    Fact fact;
+    fact.symbols = {"error", "world"};
+    fact.params.set("msg", message.substr(0, message.find('\n')));
+    state_.apply(fact);
+  }
 }
 
 void Kernel::waitForWorkersInLockstep() {

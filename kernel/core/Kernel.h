@@ -118,6 +118,7 @@ class Kernel {
 
  private:
   void advanceClock();
+  void advanceWorld();
   void fireScriptedEvents();
   void stepActivities();
   void settle();
@@ -173,6 +174,7 @@ class Kernel {
   std::string failSeen_;
   bool changedThisTick_ = false;
   bool chainErrorReported_ = false;
+  bool worldFailed_ = false;
 };
 
 const char* toString(RunOutcome outcome);

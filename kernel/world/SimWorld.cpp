@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -143,6 +144,7 @@ struct SimWorld::Impl {
   void buildObjects();
   void setUpDriver(const RobotSpec& robotSpec);
   void setUpContactPairs(const SimTK::State& state);
+  void warnAboutStartingPenetration();
   Eigen::VectorXd initialConfiguration(const RobotSpec& robotSpec) const;
   double pointEffectiveMass(const SimTK::State& state, const SimTK::Matrix& MInv,
                             SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station) const;
@@ -353,7 +355,21 @@ void SimWorld::Impl::build() {
   system.realize(initial, SimTK::Stage::Position);
   setUpContactPairs(initial);
   makeIntegrator(initial);
+  warnAboutStartingPenetration();
   updateSnapshot();
+}
+
+void SimWorld::Impl::warnAboutStartingPenetration() {
+  // The contact springs are tuned for touching, not for a body that starts deep inside another:
+  // that start throws the arm about (and can make the simulation diverge).
+  constexpr double kTolerated = 0.01;  // m: settling on a table is less
+  for (const relact::ContactInfo& c : contact.touching) {
+    if (c.depth <= kTolerated) continue;
+    char depth[32];
+    std::snprintf(depth, sizeof depth, "%.1f cm", 100 * c.depth);
+    warnings.push_back("'" + c.bodyA + "' starts " + depth + " inside object '" + c.bodyB +
+                       "': the contact will push it out violently (move the object or change q0)");
+  }
 }
 
 void SimWorld::Impl::updateSnapshot() {

@@ -79,6 +79,22 @@ TEST_SUITE("world.contact") {
     CHECK(s.qdot.cwiseAbs().maxCoeff() < 0.05);  // at rest against it, not rattling
   }
 
+  TEST_CASE("a link that starts deep inside a fixed object is warned about, naming both") {
+    auto world = SimWorld::create(planarWithBox(true));
+    for (const std::string& w : world->warnings()) CHECK(w.find("starts") == std::string::npos);
+    // The same box raised into the horizontal arm (shoulder at z = 0.1).
+    std::string yaml = "robot:\n  urdf: " + relact::test::robotPath("planar2.urdf") +
+                       "\n  q0: [0, 0]\nobjects:\n"
+                       "  - { name: block, shape: box, size: [0.3, 0.4, 0.2], pos: [0.7, 0, 0.1], "
+                       "fixed: true }\n";
+    auto inside = SimWorld::create(relact::test::parseWorld(yaml));
+    bool warned = false;
+    for (const std::string& w : inside->warnings())
+      warned = warned || (w.find("inside object 'block'") != std::string::npos &&
+                          w.find("' starts ") != std::string::npos);
+    CHECK(warned);
+  }
+
   TEST_CASE("free objects resting on a table stay there") {
     const WorldSpec spec = relact::test::parseWorld(R"(
 objects:

@@ -131,6 +131,22 @@ TEST_CASE("Ctrl+C: the arm stops where it is and the controller stays aborted") 
   CHECK((r.state().q - stopped).cwiseAbs().maxCoeff() < 0.05);
 }
 
+TEST_CASE("a simulation that diverges stops with (error world); the kernel goes on") {
+  // The arm starts 8 cm inside a wall (the world warns) and is driven on into it: the contact
+  // throws it about until it hits its joint stop at speed and the state becomes NaN.
+  Harness h(scenario("    - { name: wall, shape: box, size: [0.1, 0.3, 0.6], "
+                     "pos: [0.1863, 0.1274, 0.5545], rpy: [0, 0, 0.3], fixed: true }\n"),
+            {CONTROL_PLUGIN}, options());
+  h.fact("(Control qItself){ target=[1.2,-0.4,0,-2.0,0,1.6,0.8] tol=.01 }");
+  REQUIRE(h.runUntil("(error world)", 2.0));
+  CHECK(stateFact(h, "(error world)").find("the simulation failed") != std::string::npos);
+  const double failedAt = h.time();
+  h.fact("(still here)");
+  h.runFor(0.1);
+  CHECK(h.isTrue("(still here)"));
+  CHECK(h.time() > failedAt);
+}
+
 TEST_CASE("invalid facts are errors with a message") {
   Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
   h.fact("(Control pos endeff nothing)");
