@@ -84,6 +84,12 @@ int runCommand(const CommandLine& cl) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "relact: %s\n", e.what());
     return kExitInvalid;
+  } catch (const UsageError&) {
+    throw;  // main prints the usage
+  } catch (const std::exception& e) {
+    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
+    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
+    return kExitFailed;
   }
 }
 
@@ -102,6 +108,12 @@ int checkCommand(const CommandLine& cl) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "relact: %s\n", e.what());
     return kExitInvalid;
+  } catch (const UsageError&) {
+    throw;  // main prints the usage
+  } catch (const std::exception& e) {
+    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
+    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
+    return kExitFailed;
   }
 }
 

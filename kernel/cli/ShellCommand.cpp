@@ -18,6 +18,7 @@ namespace relact::internal {
 
 namespace {
 
+constexpr int kExitFailed = 1;
 constexpr int kExitInvalid = 2;
 
 /// "   1.230  + (conv KOMO)", as printTimelineLine writes it for `relact run`.
@@ -57,6 +58,12 @@ int shellCommand(const CommandLine& cl) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "relact: %s\n", e.what());
     return kExitInvalid;
+  } catch (const UsageError&) {
+    throw;  // main prints the usage
+  } catch (const std::exception& e) {
+    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
+    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
+    return kExitFailed;
   }
 }
 
