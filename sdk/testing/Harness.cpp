@@ -1,11 +1,14 @@
 #include "relact/testing/Harness.h"
 
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
-#include <unistd.h>
+#include <thread>
 
 #include "BundledPlugins.h"
 #include "core/Kernel.h"
@@ -17,9 +20,9 @@ using namespace relact::internal;
 namespace {
 std::string freshTempDir(const char* what) {
   static std::atomic<int> counter{0};
-  fs::path dir = fs::temp_directory_path() / ("relact-" + std::string(what) + "-" +
-                                              std::to_string(getpid()) + "-" +
-                                              std::to_string(counter++));
+  fs::path dir =
+      fs::temp_directory_path() / ("relact-" + std::string(what) + "-" + std::to_string(getpid()) +
+                                   "-" + std::to_string(counter++));
   fs::create_directories(dir);
   return dir.string();
 }
@@ -88,12 +91,18 @@ Harness::~Harness() {
   fs::remove_all(impl_->tempDir, ignored);
 }
 
-void Harness::fact(const std::string& text) { impl_->kernel->addFact(text); }
-bool Harness::isTrue(const std::string& text) const { return impl_->kernel->isTrue(text); }
+void Harness::fact(const std::string& text) {
+  impl_->kernel->addFact(text);
+}
+bool Harness::isTrue(const std::string& text) const {
+  return impl_->kernel->isTrue(text);
+}
 std::vector<std::string> Harness::query(const std::string& p) const {
   return impl_->kernel->query(p);
 }
-std::vector<std::string> Harness::facts() const { return impl_->kernel->facts(); }
+std::vector<std::string> Harness::facts() const {
+  return impl_->kernel->facts();
+}
 
 void Harness::tick(int count) {
   for (int i = 0; i < count; ++i) impl_->kernel->tick();
@@ -113,14 +122,39 @@ bool Harness::runUntil(const std::string& text, double timeoutSeconds) {
   return true;
 }
 
-void Harness::interrupt() { impl_->kernel->requestInterrupt(); }
-double Harness::time() const { return impl_->kernel->time(); }
-const std::vector<std::string>& Harness::timeline() const { return impl_->timeline; }
+void Harness::interrupt() {
+  impl_->kernel->requestInterrupt();
+}
+
+bool Harness::reload(const std::string& name, double wallSeconds) {
+  Kernel& kernel = *impl_->kernel;
+  const std::uint64_t before = kernel.reloads();
+  kernel.requestReload(name);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(wallSeconds);
+  do {
+    tick();
+    if (!kernel.reloadPending()) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  } while (std::chrono::steady_clock::now() < deadline);
+  tick();  // the restarted instances' state facts settle
+  return kernel.reloads() > before && !kernel.reloadPending();
+}
+double Harness::time() const {
+  return impl_->kernel->time();
+}
+const std::vector<std::string>& Harness::timeline() const {
+  return impl_->timeline;
+}
 std::vector<std::string> Harness::log() const {
   std::lock_guard<std::mutex> lock(impl_->logMutex);
   return impl_->log;
 }
-World* Harness::world() { return impl_->kernel->world(); }
-const std::string& Harness::outputDir() const { return impl_->outputDir; }
+World* Harness::world() {
+  return impl_->kernel->world();
+}
+const std::string& Harness::outputDir() const {
+  return impl_->outputDir;
+}
 
 }  // namespace relact::testing

@@ -44,3 +44,17 @@ TEST_CASE("Two timers with different arguments run side by side") {
   CHECK(h.isTrue("(running Timer long)"));
   CHECK(h.runUntil("(conv Timer long)", 1.0));
 }
+
+TEST_CASE("A hot reload rebuilds the Timer for the same fact; its time starts again") {
+  Harness h("kernel: { rate_hz: 100 }\n", {TIMER_PLUGIN});
+  h.fact("(Timer){ duration=0.5 }");
+  h.fact("(unrelated)");
+  h.runFor(0.3);
+  REQUIRE(h.reload("Timer"));
+  CHECK(h.isTrue("(running Timer)"));
+  CHECK(h.isTrue("(unrelated)"));
+  CHECK(h.query("(Timer)") == std::vector<std::string>{"(Timer){ duration=0.5 }"});
+  const double reloadedAt = h.time();
+  REQUIRE(h.runUntil("(conv Timer)", 1.0));
+  CHECK(h.time() - reloadedAt >= 0.45);  // a new instance: only facts survive a reload
+}

@@ -76,3 +76,14 @@ TEST_CASE("Removing the fact runs the destructor and removes the state fact") {
   CHECK(h.facts().empty());
   CHECK(anyLineContains(h.log(), "stopped after"));
 }
+
+TEST_CASE("A hot reload rebuilds @NAME@ from its file for the same fact; other facts stay") {
+  Harness h(kScenario, {@NAME_UPPER@_PLUGIN});
+  h.fact("(@NAME@){ duration=5 }");
+  h.fact("(hold @NAME@)");
+  h.runFor(0.1);
+  REQUIRE(h.reload("@NAME@"));  // what rebuilding the plugin while a scenario runs does
+  CHECK(h.isTrue("(running @NAME@)"));
+  CHECK(h.isTrue("(hold @NAME@)"));
+  CHECK(h.query("(@NAME@)") == std::vector<std::string>{"(@NAME@){ duration=5 }"});
+}

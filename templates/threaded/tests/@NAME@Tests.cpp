@@ -82,3 +82,15 @@ TEST_CASE("terms that is not a whole number > 0 is an error fact naming the para
   REQUIRE(zero.size() == 1);
   CHECK(zero[0].find("parameter terms must be a number > 0") != std::string::npos);
 }
+
+TEST_CASE("A hot reload stops the worker and rebuilds @NAME@ from its file for the same fact") {
+  Harness h("kernel: { rate_hz: 100, worker_wait: 0.05 }\n", {@NAME_UPPER@_PLUGIN});
+  h.fact(kEndless);
+  h.tick();
+  REQUIRE(h.isTrue("(running @NAME@)"));
+  REQUIRE(h.reload("@NAME@"));  // what rebuilding the plugin while a scenario runs does
+  CHECK(h.isTrue("(running @NAME@)"));
+  CHECK(anyLineContains(h.log(), "@NAME@: stopped before the end"));  // the old worker
+  h.fact("(@NAME@)!");
+  h.tick();
+}

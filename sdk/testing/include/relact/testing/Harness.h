@@ -48,6 +48,11 @@ class RELACT_TESTING_API Harness {
   bool runUntil(const std::string& text, double timeoutSeconds);
   /// Sends what Ctrl+C sends: interruptHandler(2) of every live activity, at the next tick.
   void interrupt();
+  /// Hot reload (docs/hot-reload.md) of the plugin that provides activity type `name` (or whose
+  /// file stem is `name`), ticking until it is done: its live instances are destroyed and built
+  /// again from the file as it is now, for the same facts. False when the build was refused
+  /// (see the (error plugin ...) fact) or it took longer than `wallSeconds`.
+  bool reload(const std::string& name, double wallSeconds = 10.0);
 
   double time() const;
   /// "+ (conv Timer)" / "- (running Timer)" lines, in order, since the start.
