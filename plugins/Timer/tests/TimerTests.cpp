@@ -56,5 +56,5 @@ TEST_CASE("A hot reload rebuilds the Timer for the same fact; its time starts ag
   CHECK(h.query("(Timer)") == std::vector<std::string>{"(Timer){ duration=0.5 }"});
   const double reloadedAt = h.time();
   REQUIRE(h.runUntil("(conv Timer)", 1.0));
-  CHECK(h.time() - reloadedAt >= 0.45);  // a new instance: only facts survive a reload
+  CHECK(h.time() - reloadedAt > 0.4);  // a new instance (else 0.2 s): only facts survive a reload
 }
