@@ -4,8 +4,8 @@
 #include <atomic>
 #include <functional>
 #include <map>
-#include <set>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -104,6 +104,10 @@ class Kernel {
   std::uint64_t reloads() const { return reloads_.load(); }
   /// True while a requested or detected reload has not been swapped in (or refused) yet.
   bool reloadPending() const;
+  /// True while the reloader is loading a new build (no tick is needed for that).
+  bool reloadLoading() const { return reloader_.loading(); }
+  /// True while restarted activities wait for their old worker to stop (ticks needed).
+  bool restartsPending() const { return !restarting_.empty(); }
   /// Activity types and their files; safe from any thread.
   std::vector<ActivityType> pluginTypes() const { return loader_.types(); }
 

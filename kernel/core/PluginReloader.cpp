@@ -113,6 +113,11 @@ bool PluginReloader::busy() const {
          !disposals_.empty();
 }
 
+bool PluginReloader::loading() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !requests_.empty() || !changedAt_.empty() || (preparing_ && ready_.empty());
+}
+
 void PluginReloader::wake() {
   if (wakeFd_ < 0) return;
   std::uint64_t one = 1;

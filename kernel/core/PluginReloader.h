@@ -41,6 +41,8 @@ class PluginReloader {
   /// Requests and changes not yet prepared, prepared and not yet taken, or old builds not yet
   /// unloaded.
   bool busy() const;
+  /// Requests and changes not yet prepared (the builds being loaded).
+  bool loading() const;
 
  private:
   void ensureThread();

@@ -127,17 +127,25 @@ void Harness::interrupt() {
 }
 
 bool Harness::reload(const std::string& name, double wallSeconds) {
+  // Simulated time passes only where a running kernel would tick anyway: one tick hands the
+  // request over, the build loads in wall time, one tick swaps it in, and only a worker that
+  // has to stop first takes more ticks. So a suite's timings do not depend on the machine.
   Kernel& kernel = *impl_->kernel;
-  const std::uint64_t before = kernel.reloads();
-  kernel.requestReload(name);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(wallSeconds);
-  do {
-    tick();
-    if (!kernel.reloadPending()) break;
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
-  } while (std::chrono::steady_clock::now() < deadline);
-  tick();  // the restarted instances' state facts settle
+  auto waitWhile = [&](auto busy, bool ticking) {
+    while (busy() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (ticking) tick();
+    }
+  };
+  const std::uint64_t before = kernel.reloads();
+  kernel.requestReload(name);
+  tick();
+  waitWhile([&] { return kernel.reloadLoading(); }, false);
+  tick();
+  waitWhile([&] { return kernel.restartsPending(); }, true);
+  waitWhile([&] { return kernel.reloadPending(); }, false);  // the old build is unloaded
   return kernel.reloads() > before && !kernel.reloadPending();
 }
 double Harness::time() const {
