@@ -51,16 +51,19 @@ void writeFinalState(const std::string& path, const std::vector<std::string>& fa
 int exitCodeFor(const RunResult& r) {
   switch (r.outcome) {
     case RunOutcome::Goal:
-    case RunOutcome::Quiescent: return kExitGoal;
-    case RunOutcome::Interrupted: return kExitInterrupted;
-    default: return kExitFailed;
+    case RunOutcome::Quiescent:
+      return kExitGoal;
+    case RunOutcome::Interrupted:
+      return kExitInterrupted;
+    default:
+      return kExitFailed;
   }
 }
 
 }  // namespace
 
 int runCommand(const CommandLine& cl) {
-  try {
+  return reportingErrors([&] {
     Scenario scenario = scenarioWithOverrides(cl);
     KernelOptions options = kernelOptions(cl);
     fs::create_directories(options.outputDir);
@@ -81,40 +84,23 @@ int runCommand(const CommandLine& cl) {
     std::fprintf(stderr, "relact: %s: %s (t = %.3f s)\n", toString(result.outcome),
                  result.reason.c_str(), result.time);
     return exitCodeFor(result);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "relact: %s\n", e.what());
-    return kExitInvalid;
-  } catch (const UsageError&) {
-    throw;  // main prints the usage
-  } catch (const std::exception& e) {
-    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
-    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
-    return kExitFailed;
-  }
+  });
 }
 
 int checkCommand(const CommandLine& cl) {
-  try {
+  return reportingErrors([&] {
     Scenario scenario = loadScenario(scenarioArgument(cl));
     KernelOptions options = kernelOptions(cl);
     options.logStream = nullptr;
     Kernel kernel(options);
     kernel.load(scenario);
-    for (const PluginError& e : kernel.pluginRefusals()) std::fprintf(stderr, "relact: %s\n", e.what());
+    for (const PluginError& e : kernel.pluginRefusals())
+      std::fprintf(stderr, "relact: %s\n", e.what());
     if (!kernel.pluginRefusals().empty()) return kExitInvalid;
     std::printf("%s: valid (%zu facts, %zu rules, %zu events)\n", scenario.file.c_str(),
                 scenario.facts.size(), scenario.rules.size(), scenario.events.size());
     return kExitGoal;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "relact: %s\n", e.what());
-    return kExitInvalid;
-  } catch (const UsageError&) {
-    throw;  // main prints the usage
-  } catch (const std::exception& e) {
-    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
-    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
-    return kExitFailed;
-  }
+  });
 }
 
 int pluginsCommand(const CommandLine& cl) {

@@ -1,5 +1,9 @@
 #include "cli/ScenarioOptions.h"
 
+#include <cstdio>
+
+#include "common/InputError.h"
+
 namespace relact::internal {
 
 std::string scenarioArgument(const CommandLine& cl) {
@@ -35,6 +39,21 @@ KernelOptions kernelOptions(const CommandLine& cl) {
   o.outputDir = cl.value("out", ".");
   o.watchPlugins = !cl.hasSwitch("no-watch");
   return o;
+}
+
+int reportingErrors(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "relact: %s\n", e.what());
+    return 2;
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
+    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
+    return 1;
+  }
 }
 
 }  // namespace relact::internal

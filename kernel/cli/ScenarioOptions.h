@@ -1,6 +1,7 @@
 #pragma once
 // What `relact run` and `relact shell` share: the scenario argument with the command line's
 // overrides, and the kernel options the flags set.
+#include <functional>
 #include <string>
 
 #include "cli/CommandLine.h"
@@ -14,5 +15,8 @@ std::string scenarioArgument(const CommandLine& cl);
 Scenario scenarioWithOverrides(const CommandLine& cl);
 /// --plugin-path (repeatable), --out and --no-watch.
 KernelOptions kernelOptions(const CommandLine& cl);
+/// Runs a command's body and returns its exit code: an InputError is printed and gives 2, any
+/// other exception is printed and gives 1 (a UsageError goes on to main, which prints the usage).
+int reportingErrors(const std::function<int()>& body);
 
 }  // namespace relact::internal

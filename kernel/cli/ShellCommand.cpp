@@ -18,10 +18,6 @@ namespace relact::internal {
 
 namespace {
 
-constexpr int kExitFailed = 1;
-constexpr int kExitInvalid = 2;
-
-/// "   1.230  + (conv KOMO)", as printTimelineLine writes it for `relact run`.
 /// A person types in wall-clock time and leaves when done: realtime unless --clock says
 /// otherwise, no timeout unless --timeout sets one.
 void adaptForShell(const CommandLine& cl, Scenario& scenario) {
@@ -32,7 +28,7 @@ void adaptForShell(const CommandLine& cl, Scenario& scenario) {
 }  // namespace
 
 int shellCommand(const CommandLine& cl) {
-  try {
+  return reportingErrors([&] {
     Scenario scenario = scenarioWithOverrides(cl);
     adaptForShell(cl, scenario);
     ScenarioWatch watch(scenario);
@@ -55,16 +51,7 @@ int shellCommand(const CommandLine& cl) {
     kernel.load(scenario);
     ShellSession session(kernel, output, wake, filter, scenario.kernel.timeout);
     return session.run();
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "relact: %s\n", e.what());
-    return kExitInvalid;
-  } catch (const UsageError&) {
-    throw;  // main prints the usage
-  } catch (const std::exception& e) {
-    // Whatever was not foreseen still ends with a message and an exit code, not an abort.
-    std::fprintf(stderr, "relact: unexpected error: %s\n", e.what());
-    return kExitFailed;
-  }
+  });
 }
 
 }  // namespace relact::internal
