@@ -1,4 +1,4 @@
-# Both sensor stubs (docs/sensors.md): the detector sees objA resting on the table, a rule
+# Both simulated sensors (docs/sensors.md): the detector sees objA resting on the table, a rule
 # swings the arm into the wall, the contact sensor reports the touch, a rule stops the arm.
 # The table is the reference experiment's (configs/experiment), clear of the arm's base.
 name: sensors

@@ -144,18 +144,18 @@ void PluginReloader::loop() {
     while (read(wakeFd_, &count, sizeof count) > 0) {
     }
     drainFileEvents();
-    std::vector<std::string> todo;
+    std::vector<std::string> files;
     std::vector<std::shared_ptr<PluginLibrary>> dropped;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (quit_) return;
       dropped.swap(disposals_);
-      todo.swap(requests_);
-      for (const std::string& f : dueFiles()) todo.push_back(f);
-      preparing_ = !todo.empty() || !dropped.empty();
+      files.swap(requests_);
+      for (const std::string& f : dueFiles()) files.push_back(f);
+      preparing_ = !files.empty() || !dropped.empty();
     }
     dropped.clear();  // the last reference to an old build: dlclose runs here
-    for (const std::string& file : todo) prepare(file);
+    for (const std::string& file : files) prepare(file);
     std::lock_guard<std::mutex> lock(mutex_);
     preparing_ = false;
   }

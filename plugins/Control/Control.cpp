@@ -17,18 +17,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-
-namespace {
-
-std::string fmt(double x) {
-  std::ostringstream out;
-  out.precision(4);
-  out << x;
-  return out.str();
-}
-
-}  // namespace
 
 struct Control : relact::ActivityS {
   void configure() override {
@@ -88,7 +76,7 @@ struct Control : relact::ActivityS {
       for (int i = 0; i < r.dof(); ++i)
         if (qTarget_[i] < m.lowerLimits()[i] || qTarget_[i] > m.upperLimits()[i])
           throw relact::ActivityException("Control: qItself target of " + m.jointNames()[i] + " (" +
-                                          fmt(qTarget_[i]) + ") is outside its limits");
+                                          formatNumber(qTarget_[i]) + ") is outside its limits");
     } else {
       throw relact::ActivityException("Control: unknown task '" + mode_ + "' (pos or qItself)");
     }
@@ -123,8 +111,8 @@ struct Control : relact::ActivityS {
       checkTime_ = activityTime;
     } else if (activityTime - checkTime_ > stuckTime_) {
       throw relact::MoveException("Control: " + fact.substr(1, fact.size() - 2) +
-                                  " cannot progress: error " + fmt(err) + " (tol=" + fmt(tol_) +
-                                  ") has not shrunk by 10 % in " + fmt(stuckTime_) +
+                                  " cannot progress: error " + formatNumber(err) + " (tol=" + formatNumber(tol_) +
+                                  ") has not shrunk by 10 % in " + formatNumber(stuckTime_) +
                                   " s (blocked or out of reach)");
     }
 

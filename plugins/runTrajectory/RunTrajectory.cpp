@@ -11,18 +11,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "TrajectoryReader.h"
 
 namespace {
-
-std::string fmt(double x) {
-  std::ostringstream out;
-  out.precision(4);
-  out << x;
-  return out.str();
-}
 
 /// Largest |a_i - b_i| and its index.
 double maxAbsDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::Index* at) {
@@ -53,10 +45,10 @@ struct RunTrajectory : relact::ActivityS {
     if (err > startTol_)
       throw relact::MoveException(name() + ": the robot is not at the start of " + path_ +
                                   ": joint " + joints[static_cast<std::size_t>(j)] +
-                                  " differs by " + fmt(err) + " (start_tol=" + fmt(startTol_) +
+                                  " differs by " + formatNumber(err) + " (start_tol=" + formatNumber(startTol_) +
                                   ")");
     log(name() + ": following " + path_ + " (" + std::to_string(traj_.t.size()) + " rows, " +
-        fmt(traj_.duration()) + " s)");
+        formatNumber(traj_.duration()) + " s)");
   }
 
   /// Ctrl+C (SPEC §4): stop where the arm is and stay aborted until the fact is removed.
@@ -84,10 +76,10 @@ struct RunTrajectory : relact::ActivityS {
         traj_.sample(back, qRef_, qdotRef_);
         r.setReference(qRef_, Eigen::VectorXd::Zero(qRef_.size()));
         throw relact::MoveException(
-            name() + ": tracking error " + fmt(err) + " at joint " +
-            joints[static_cast<std::size_t>(j)] + " passed track_tol=" + fmt(trackTol_) +
-            " at t=" + fmt(activityTime) + " s of " + fmt(traj_.duration()) +
-            " s (something is in the way?); backing off to t=" + fmt(back) + " s");
+            name() + ": tracking error " + formatNumber(err) + " at joint " +
+            joints[static_cast<std::size_t>(j)] + " passed track_tol=" + formatNumber(trackTol_) +
+            " at t=" + formatNumber(activityTime) + " s of " + formatNumber(traj_.duration()) +
+            " s (something is in the way?); backing off to t=" + formatNumber(back) + " s");
       }
     }
 
@@ -105,8 +97,8 @@ struct RunTrajectory : relact::ActivityS {
         }
       } else if (!converged_ && activityTime > traj_.duration() + settleTime_) {
         throw relact::MoveException(name() + ": joint " + joints[static_cast<std::size_t>(j)] +
-                                    " still " + fmt(err) + " from the end of " + path_ + " " +
-                                    fmt(settleTime_) + " s after it (start_tol=" + fmt(startTol_) +
+                                    " still " + formatNumber(err) + " from the end of " + path_ + " " +
+                                    formatNumber(settleTime_) + " s after it (start_tol=" + formatNumber(startTol_) +
                                     ")");
       }
     }

@@ -118,6 +118,14 @@ struct ActivityS : Activity {
     return names;
   }
 
+  /// A number for a message, in 4 significant digits: 0.1235, 1.2e-05.
+  static std::string formatNumber(double x) {
+    std::ostringstream out;
+    out.precision(4);
+    out << x;
+    return out.str();
+  }
+
   /// "a, b, c": for messages that list names.
   static std::string joinedNames(const std::vector<std::string>& names) {
     std::string out;
