@@ -35,24 +35,11 @@ std::vector<PluginError> PluginLoader::loadFolders(const std::vector<std::string
 }
 
 void PluginLoader::loadFile(const std::string& file) {
-  auto library = std::make_shared<PluginLibrary>(file, cacheDir_);
-  std::set<std::string> seen;
-  for (const ActivityFactory* factory : library->factories()) {
-    std::string name = factory->typeName ? factory->typeName : "";
-    auto it = types_.find(name);
-    if (it != types_.end())
-      throw PluginError(file, "provides activity type '" + name + "', already loaded from " +
-                                  it->second.file);
-    if (!seen.insert(name).second)
-      throw PluginError(file, "registers activity type '" + name + "' twice");
-  }
-  std::lock_guard<std::mutex> lock(mutex_);
-  for (const ActivityFactory* factory : library->factories())
-    types_[factory->typeName] = ActivityType{factory->typeName, file, factory, library};
-}
-
-std::vector<std::string> PluginLoader::reloadFile(const std::string& file) {
-  return replace(file, prepare(file));
+  std::vector<std::string> loaded = typesOf(file);
+  if (!loaded.empty())
+    throw PluginError(file, "provides activity type '" + loaded.front() +
+                                "', already loaded from " + file);
+  replace(file, prepare(file));
 }
 
 std::shared_ptr<PluginLibrary> PluginLoader::prepare(const std::string& file) const {

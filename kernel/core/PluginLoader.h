@@ -25,11 +25,9 @@ class PluginLoader {
   /// Loads every *.so in the folders, in order (later folders come on top: a type already
   /// loaded is refused). Returns the refusals.
   std::vector<PluginError> loadFolders(const std::vector<std::string>& folders);
-  /// Loads one file; throws PluginError on refusal (not a plugin, no factory, ABI, duplicate).
+  /// Loads one file; throws PluginError on refusal (not a plugin, no factory, ABI, duplicate),
+  /// changing nothing. A new build of a loaded file goes through prepare() and replace().
   void loadFile(const std::string& file);
-  /// Loads a new build of a file that is already loaded, replacing its types. Throws
-  /// PluginError and keeps the old build when the new one is refused.
-  std::vector<std::string> reloadFile(const std::string& file);
   /// Loads a build without registering it (any thread): the first half of a hot reload.
   std::shared_ptr<PluginLibrary> prepare(const std::string& file) const;
   /// Replaces the types of `file` by those of a prepared build; returns the new type names.
