@@ -56,8 +56,6 @@ class OwnedFacts {
       owner_.log(owner_.name() + ": could not remove its facts", LogLevel::Warning);
     }
   }
-  bool owns(const std::string& tuple) const { return owned_.count(tuple) > 0; }
-  const std::set<std::string>& tuples() const { return owned_; }
 
  private:
   ActivityS& owner_;
