@@ -57,6 +57,11 @@ endif()
 
 include(cmake/RelactAddActivity.cmake)
 
+# Third-party robot descriptions (the KUKA iiwa with and without its STL meshes) that tests load
+# when present beside the clone; a test that needs them reports itself skipped when absent.
+set(RELACT_THIRD_PARTY_ROBOTS "${PROJECT_SOURCE_DIR}/../shared/robots" CACHE PATH
+    "Folder with third-party robot descriptions for tests (kuka_iiwa/, kuka_iiwa_meshes/)")
+
 add_subdirectory(sdk)
 add_subdirectory(kernel)
 add_subdirectory(plugins)
