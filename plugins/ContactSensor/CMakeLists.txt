@@ -1,4 +1,4 @@
-# ContactSensor (a simulated sensor of SPEC §7, docs/sensors.md): (contact LINK OBJ) from the world.
+# ContactSensor (a simulated sensor, docs/sensors.md): (contact LINK OBJ) from the world.
 relact_add_activity(ContactSensor SOURCES ContactSensor.cpp ContactParams.cpp)
 if(RELACT_BUILD_TESTS)
   add_executable(ContactSensor_tests tests/ContactSensorTests.cpp)

@@ -1,4 +1,4 @@
-// ContactSensor (SPEC §7, thesis §4.2): a simulated sensor that reports the world's robot-object
+// ContactSensor (docs/activities.md, thesis §4.2): a simulated sensor that reports the world's robot-object
 // contacts as facts (docs/sensors.md).
 //   (ContactSensor){ links="link6 link7" objects="objA" }
 // While its fact holds: (contact LINK OBJ) while World::contacts() reports that link touching

@@ -1,4 +1,4 @@
-# Control (SPEC §7, thesis §4.3.1): task-space PD control through the joint driver.
+# Control (docs/activities.md, thesis §4.3.1): task-space PD control through the joint driver.
 relact_add_activity(Control SOURCES Control.cpp)
 if(RELACT_BUILD_TESTS)
   add_executable(Control_tests tests/ControlTests.cpp)

@@ -1,4 +1,4 @@
-# ObjectDetector (a simulated sensor of SPEC §7, docs/sensors.md): objects, noisy poses and (on X Y).
+# ObjectDetector (a simulated sensor, docs/sensors.md): objects, noisy poses and (on X Y).
 relact_add_activity(ObjectDetector SOURCES ObjectDetector.cpp DetectorParams.cpp Resting.cpp)
 if(RELACT_BUILD_TESTS)
   add_executable(ObjectDetector_tests

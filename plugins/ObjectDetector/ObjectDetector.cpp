@@ -1,4 +1,4 @@
-// ObjectDetector (SPEC §7, thesis §4.2): a simulated sensor that reports the world's ground truth
+// ObjectDetector (docs/activities.md, thesis §4.2): a simulated sensor that reports the world's ground truth
 // as facts, with Gaussian noise on the positions (docs/sensors.md).
 //   (ObjectDetector){ rate=10 noise=0.002 seed=1 objects="objA table" on_tol=0.01 }
 // While its fact holds: (object X) for every detected object, (pose X){ pos=[x,y,z] } updated

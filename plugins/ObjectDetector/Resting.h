@@ -1,5 +1,5 @@
 #pragma once
-// "X rests on Y" from the objects' true geometry (SPEC §7 sensors): X's lowest point is
+// "X rests on Y" from the objects' true geometry (docs/activities.md sensors): X's lowest point is
 // within a tolerance of Y's upper surface, measured on the vertical line through X's centre.
 #include <optional>
 

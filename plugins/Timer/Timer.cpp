@@ -1,14 +1,16 @@
-// Timer: converges `duration` seconds after it starts — the RAP's wait operator (SPEC §7).
+// Timer: converges `duration` seconds after it starts — the RAP's wait operator
+// (docs/activities.md).
 #include <relact/sdk.h>
 
 struct Timer : relact::ActivityS {
   double duration = 1.0;
 
   void configure() override {
+    checkParams({{"duration", relact::ParamType::Number}});
     duration = params.numberOr("duration", 1.0);
     if (!(duration >= 0.0))
       throw relact::ActivityException("Timer: duration must be a number >= 0, got " +
-                                      std::to_string(duration));
+                                      formatNumber(duration));
   }
 
   void activitySpinnerStep(double) override {

@@ -1,4 +1,4 @@
-# runTrajectory (SPEC §7): executes a trajectory file (docs/trajectory-format.md) on the robot
+# runTrajectory (docs/activities.md): executes a trajectory file (docs/trajectory-format.md) on the robot
 # through the joint driver.
 relact_add_activity(runTrajectory SOURCES RunTrajectory.cpp TrajectoryReader.cpp)
 if(RELACT_BUILD_TESTS)

@@ -1,4 +1,4 @@
-// runTrajectory (SPEC §7, thesis §5.1): follows a trajectory file through the joint driver.
+// runTrajectory (docs/activities.md, thesis §5.1): follows a trajectory file through the joint driver.
 //   (runTrajectory){ file="trajectory.dat" start_tol=0.05 track_tol=0.1 settle_time=2 }
 // FILEERR: the file is missing, empty, malformed or of the wrong dimension.
 // MOVEERR: the robot is not within start_tol of the first row, or the tracking error
@@ -25,6 +25,10 @@ double maxAbsDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::Ind
 
 struct RunTrajectory : relact::ActivityS {
   void configure() override {
+    using relact::ParamType;
+    checkParams({{"file", ParamType::String}, {"start_tol", ParamType::Number},
+                 {"track_tol", ParamType::Number}, {"settle_time", ParamType::Number},
+                 {"backoff", ParamType::Number}});
     file_ = params.stringOr("file", "trajectory.dat");
     startTol_ = positiveParam("start_tol", 0.05);
     trackTol_ = positiveParam("track_tol", 0.1);
@@ -51,7 +55,7 @@ struct RunTrajectory : relact::ActivityS {
         formatNumber(traj_.duration()) + " s)");
   }
 
-  /// Ctrl+C (SPEC §4): stop where the arm is and stay aborted until the fact is removed.
+  /// Ctrl+C: stop where the arm is and stay aborted until the fact is removed.
   void interruptHandler(int signum) override {
     robot().setReference(robot().state().q, Eigen::VectorXd());
     relact::ActivityS::interruptHandler(signum);

@@ -12,6 +12,7 @@
 
 #include "BundledPlugins.h"
 #include "core/Kernel.h"
+#include "relational/FactParser.h"
 
 namespace relact::testing {
 namespace fs = std::filesystem;
@@ -120,6 +121,28 @@ bool Harness::runUntil(const std::string& text, double timeoutSeconds) {
     impl_->kernel->tick();
   }
   return true;
+}
+
+std::string Harness::startError(const std::string& fact, double seconds) {
+  const Fact parsed = parseFact(fact, "Harness::startError");
+  std::string arguments;
+  for (const std::string& s : parsed.symbols) arguments += " " + s;
+  const double end = time() + seconds;
+  impl_->kernel->addFact(fact);
+  std::string message;
+  bool failed = false;
+  do {
+    impl_->kernel->tick();
+    for (const char* state : {"error", "fileerr", "moveerr"}) {
+      const auto found = impl_->kernel->query("(" + std::string(state) + arguments + ")");
+      if (found.empty()) continue;
+      failed = true;
+      message = parseFact(found.front(), "state fact").params.stringOr("msg", "");
+    }
+  } while (!failed && time() < end - 1e-9);
+  impl_->kernel->addFact(parsed.tupleString() + "!");
+  impl_->kernel->tick();
+  return message;
 }
 
 void Harness::interrupt() {

@@ -2,7 +2,7 @@
 // working example of every lifecycle method; replace the example work with yours.
 //   (@NAME@){ duration=1 }   works for `duration` seconds, then converges: (conv @NAME@)
 //   (hold @NAME@)            while this fact holds, the work pauses
-// Errors: a duration that is not a number > 0 gives (error @NAME@){ msg="..." }.
+// Errors: an unknown parameter, or a duration that is not a number > 0, gives (error @NAME@){ msg="..." }.
 #include <relact/sdk.h>
 
 #include <string>
@@ -14,8 +14,11 @@ struct @NAME@ : relact::ActivityS {
   // Once, after fact, symbols and params are attached (the SDK helpers work from here on).
   // Throwing here, or anywhere else in this class, sets the matching error state with the message.
   void configure() override {
+    // Every parameter the activity takes, with its type: a misspelt key or a wrong type is an
+    // error naming the key, the expected type and the value, never a silent default.
+    checkParams({{"duration", relact::ParamType::Number}});
     duration = positiveParam("duration", 1.0);
-    log(name() + ": working for " + std::to_string(duration) + " s");
+    log(name() + ": working for " + formatNumber(duration) + " s");
   }
 
   // Every tick while the fact holds. Converging does not end the activity: it stays, holding its
@@ -31,13 +34,13 @@ struct @NAME@ : relact::ActivityS {
   // Ctrl+C (signum 2), on the kernel's thread. The base class sets ABORT; a strategy (rules) can
   // react to (abort @NAME@) while the kernel keeps running.
   void interruptHandler(int signum) override {
-    log(name() + ": interrupted after " + std::to_string(worked) + " s of work");
+    log(name() + ": interrupted after " + formatNumber(worked) + " s of work");
     relact::ActivityS::interruptHandler(signum);
   }
 
   // The fact was removed (or the kernel shuts down). Release what the activity holds; facts can
   // no longer be changed from here, the log still works.
-  ~@NAME@() override { log(name() + ": stopped after " + std::to_string(worked) + " s of work"); }
+  ~@NAME@() override { log(name() + ": stopped after " + formatNumber(worked) + " s of work"); }
 
   // "(hold @NAME@ a b)" for the fact "(@NAME@ a b)": a fact about this very activity.
   std::string about(const std::string& word) const { return "(" + word + " " + fact.substr(1); }

@@ -4,7 +4,7 @@
 //   (@NAME@){ terms=1000000 }   sums 1/k² for k = 1..terms (it tends to π²/6) on the worker,
 //                               then sets (result @NAME@){ value=... } and converges
 // Ctrl+C or removing the fact stops the worker early: (abort @NAME@), no result.
-// Errors: terms that is not a whole number > 0 gives (error @NAME@){ msg="..." }.
+// Errors: an unknown parameter, or terms that is not a whole number > 0 gives (error @NAME@){ msg="..." }.
 #include <relact/sdk.h>
 
 #include <atomic>
@@ -19,10 +19,11 @@ struct @NAME@ : relact::ThreadedActivity {
   // On the kernel's thread, once, before the worker starts: read and check the parameters here
   // so that bad input is an error state at once.
   void configure() override {
+    checkParams({{"terms", relact::ParamType::Number}});  // every parameter, with its type
     terms = positiveParam("terms", 1e6);
     if (terms != std::floor(terms))
       throw relact::ActivityException(name() + ": parameter terms must be a whole number, got " +
-                                      std::to_string(terms));
+                                      formatNumber(terms));
   }
 
   // On the worker thread. Every ActivityS helper is safe here. Look at stopRequested() often:

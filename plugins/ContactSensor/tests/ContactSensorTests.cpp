@@ -142,9 +142,9 @@ TEST_CASE("bad parameters are errors naming the parameter") {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"links=\"link7 link9\"", "parameter links names 'link9', which is not a robot link"},
       {"objects=\"wall, table\"", "parameter objects names 'table', which is not a world object"},
-      {"links=7", "parameter links must be a string of names"},
+      {"links=7", "parameter links must be a string, got 7 (a number)"},
       {"objects=\"\"", "parameter objects names nothing"},
-      {"link=\"link7\"", "unknown parameter link (known: links, objects)"},
+      {"link=\"link7\"", "unknown parameter link=\\\"link7\\\"; did you mean links?"},
   };
   for (const auto& [param, message] : cases) {
     INFO(param);

@@ -161,3 +161,13 @@ TEST_CASE("invalid facts are errors with a message") {
   CHECK(stateFact(h, "(error Control qItself)").find("7 numbers") != std::string::npos);
   CHECK(stateFact(h, "(error Control dance)").find("unknown task") != std::string::npos);
 }
+
+TEST_CASE("a misspelt or mistyped parameter is an error naming the key, the type and the value") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  CHECK(h.startError("(Control pos endeff marker){ tool=0.01 }")
+            .find("Control: unknown parameter tool=0.01; did you mean tol?") == 0);
+  CHECK(h.startError("(Control pos endeff marker){ PD=\"fast\" }") ==
+        "Control: parameter PD must be an array of numbers, got \"fast\" (a string)");
+  CHECK(h.startError("(Control pos endeff marker){ tol=[0.01] }") ==
+        "Control: parameter tol must be a number, got [0.01] (an array)");
+}

@@ -1,4 +1,4 @@
-// The KOMO activity (SPEC §7): plans a trajectory from the robot's current configuration on a
+// The KOMO activity (docs/komo.md): plans a trajectory from the robot's current configuration on a
 // worker thread and writes it to the trajectory file.
 //   (KOMO){ specs="komo/reach_objA.yaml" }
 // FILEERR: specs missing or invalid; ERROR: infeasible, target missed, NaN;
@@ -44,6 +44,9 @@ struct KOMO : ThreadedActivity {
   }
 
   komo::Specs readSpecs() {
+    // Its parameters name the specs file: a wrong one is a file error, as a missing file is.
+    if (auto e = paramCheckError("KOMO", params, {{"specs", ParamType::String}}); !e.empty())
+      throw FileException(e);
     auto name = params.string("specs");
     if (!name) throw FileException("KOMO: parameter specs=\"FILE\" missing");
     try {

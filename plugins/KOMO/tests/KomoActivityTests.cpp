@@ -136,6 +136,20 @@ TEST_CASE("no specs parameter, or a specs file that is not there: fileerr KOMO s
   CHECK(other.front().find("no_such_specs.yaml") != std::string::npos);
 }
 
+TEST_CASE("a specs parameter that is not a string, or a misspelt key: fileerr KOMO saying so") {
+  Harness h(scenario(), {KOMO_PLUGIN}, options());
+  h.fact("(KOMO){ specs=5 }");
+  h.fact("(KOMO typo){ spec=\"komo/reach_objA.yaml\" }");
+  REQUIRE(h.runUntil("(fileerr KOMO)", 1.0));
+  REQUIRE(h.runUntil("(fileerr KOMO typo)", 1.0));
+  CHECK(stateFact(h, "fileerr").find("KOMO: parameter specs must be a string, got 5 (a number)") !=
+        std::string::npos);
+  const auto typo = h.query("(fileerr KOMO typo)");
+  REQUIRE(typo.size() == 1);
+  CHECK(typo.front().find("unknown parameter spec=") != std::string::npos);
+  CHECK(typo.front().find("did you mean specs?") != std::string::npos);
+}
+
 TEST_CASE("unreachable.yaml: error KOMO, and no trajectory is written") {
   Harness h(scenario(), {KOMO_PLUGIN}, options());
   h.fact("(KOMO){ specs=\"komo/unreachable.yaml\" }");

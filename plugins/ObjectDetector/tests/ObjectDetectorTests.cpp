@@ -194,14 +194,15 @@ TEST_CASE("new parameters restart the detector without dropping its facts") {
 TEST_CASE("bad parameters are errors naming the parameter") {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"rate=-1", "parameter rate must be a number > 0"},
-      {"rate=\"fast\"", "parameter rate must be a number"},
+      {"rate=\"fast\"", "parameter rate must be a number, got \\\"fast\\\" (a string)"},
+      {"rate=[10]", "parameter rate must be a number, got [10] (an array)"},
       {"noise=-0.1", "parameter noise must be a standard deviation >= 0"},
       {"seed=1.5", "parameter seed must be an integer >= 0"},
       {"on_tol=0", "parameter on_tol must be a number > 0"},
-      {"objects=3", "parameter objects must be a string of names"},
+      {"objects=3", "parameter objects must be a string, got 3 (a number)"},
       {"objects=\"objA nothing\"", "parameter objects names 'nothing', which is not a world"},
       {"objects=\"\"", "parameter objects names nothing"},
-      {"nosie=0.1", "unknown parameter nosie (known: objects, on_tol, noise, rate, seed)"},
+      {"nosie=0.1", "unknown parameter nosie=0.1; did you mean noise?"},
   };
   for (const auto& [param, message] : cases) {
     INFO(param);

@@ -58,3 +58,27 @@ TEST_CASE("A hot reload rebuilds the Timer for the same fact; its time starts ag
   REQUIRE(h.runUntil("(conv Timer)", 1.0));
   CHECK(h.time() - reloadedAt > 0.4);  // a new instance (else 0.2 s): only facts survive a reload
 }
+
+namespace {
+/// The message of (error Timer) after one tick with `fact`; "" when there is none.
+std::string errorAfterStarting(const std::string& fact) {
+  Harness h("kernel: { rate_hz: 100 }\n", {TIMER_PLUGIN});
+  h.fact(fact);
+  h.tick();
+  const auto errors = h.query("(error Timer)");
+  return errors.empty() ? "" : errors.front();
+}
+}  // namespace
+
+TEST_CASE("A misspelt or mistyped parameter is an error naming the key, the type and the value") {
+  const std::string typo = errorAfterStarting("(Timer){ duraton=0.5 }");
+  CHECK(typo.find("Timer: unknown parameter duraton=0.5; did you mean duration?") !=
+        std::string::npos);
+  const std::string text = errorAfterStarting("(Timer){ duration=\"0.5\" }");
+  CHECK(text.find("parameter duration must be a number, got \\\"0.5\\\" (a string)") !=
+        std::string::npos);
+  const std::string array = errorAfterStarting("(Timer){ duration=[0.5] }");
+  CHECK(array.find("parameter duration must be a number, got [0.5] (an array)") !=
+        std::string::npos);
+  CHECK(errorAfterStarting("(Timer){ duration=0.5 }").empty());
+}

@@ -288,3 +288,13 @@ TEST_CASE("the reader interpolates between rows and holds the last row") {
   CHECK(v.norm() == 0.0);
   CHECK_THROWS_AS(relact::runtrajectory::readTrajectory(path, {"a", "b"}), relact::FileException);
 }
+
+TEST_CASE("a misspelt or mistyped parameter is an error naming the key, the type and the value") {
+  Harness h(scenario(), {RUNTRAJECTORY_PLUGIN}, options());
+  CHECK(h.startError("(runTrajectory){ files=\"a.dat\" }")
+            .find("runTrajectory: unknown parameter files=\"a.dat\"; did you mean file?") == 0);
+  CHECK(h.startError("(runTrajectory){ file=5 }") ==
+        "runTrajectory: parameter file must be a string, got 5 (a number)");
+  CHECK(h.startError("(runTrajectory){ track_tol=\"0.1\" }") ==
+        "runTrajectory: parameter track_tol must be a number, got \"0.1\" (a string)");
+}

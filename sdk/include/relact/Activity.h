@@ -1,5 +1,5 @@
 #pragma once
-// The activity interface of the thesis (Appendix A.1), SPEC §4.
+// The activity interface of the thesis (Appendix A.1), docs/activities.md.
 #include <atomic>
 #include <string>
 #include <vector>

@@ -11,6 +11,7 @@
 #include "relact/Activity.h"
 #include "relact/ActivityContext.h"
 #include "relact/ActivityException.h"
+#include "relact/ParamCheck.h"
 #include "relact/World.h"
 
 namespace relact {
@@ -67,8 +68,9 @@ struct ActivityS : Activity {
   /// The number parameter `key` (fallback when absent); throws an ActivityException naming the
   /// activity and the key when it is not a finite number > 0.
   double positiveParam(const std::string& key, double fallback) const {
-    if (params.has(key) && !params.number(key))
-      throw ActivityException(name() + ": parameter " + key + " must be a number");
+    if (const ParamValue* given = params.find(key); given && !params.number(key))
+      throw ActivityException(name() + ": parameter " + key + " must be a number > 0, got " +
+                              paramValueText(*given) + " (" + paramValueKind(*given) + ")");
     const double v = params.numberOr(key, fallback);
     if (!(v > 0) || !std::isfinite(v)) {
       std::ostringstream out;
@@ -76,6 +78,13 @@ struct ActivityS : Activity {
       throw ActivityException(out.str());
     }
     return v;
+  }
+
+  /// The one line that checks a fact's parameters: throws an ActivityException naming the
+  /// activity, the key, the expected type and the value for an unknown key or a wrong type.
+  ///   checkParams({{"duration", ParamType::Number}, {"label", ParamType::String}});
+  void checkParams(const std::vector<ParamSpec>& specs) const {
+    check(paramCheckError(name(), params, specs));
   }
 
   /// Throws an ActivityException naming the first parameter that is not in `known`: a typo such

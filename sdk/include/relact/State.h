@@ -1,5 +1,5 @@
 #pragma once
-// Activity state constants (thesis Appendix A, SPEC §4). Any other integer is a user state.
+// Activity state constants (thesis Appendix A, docs/activities.md). Any other integer is a user state.
 
 namespace relact {
 

@@ -6,6 +6,7 @@
 #include "relact/ActivityS.h"
 #include "relact/KinematicModel.h"
 #include "relact/OwnedFacts.h"
+#include "relact/ParamCheck.h"
 #include "relact/Params.h"
 #include "relact/Registration.h"
 #include "relact/Shapes.h"

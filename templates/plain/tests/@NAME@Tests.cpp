@@ -54,6 +54,15 @@ TEST_CASE("A duration that is not a number > 0 is an error fact naming the param
   CHECK(facts[0].find("parameter duration must be a number > 0") != std::string::npos);
 }
 
+TEST_CASE("A misspelt or mistyped parameter is an error naming the key, the type and the value") {
+  Harness h(kScenario, {@NAME_UPPER@_PLUGIN});
+  CHECK(h.startError("(@NAME@){ duraton=0.5 }").find("unknown parameter duraton=0.5") !=
+        std::string::npos);
+  CHECK(h.startError("(@NAME@){ duration=\"0.5\" }") ==
+        "@NAME@: parameter duration must be a number, got \"0.5\" (a string)");
+  CHECK(h.startError("(@NAME@){ duration=0.5 }").empty());
+}
+
 TEST_CASE("Ctrl+C aborts @NAME@ and the kernel goes on") {
   Harness h(kScenario, {@NAME_UPPER@_PLUGIN});
   h.fact("(@NAME@){ duration=5 }");

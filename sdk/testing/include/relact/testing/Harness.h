@@ -26,7 +26,7 @@ struct HarnessOptions {
 
 class RELACT_TESTING_API Harness {
  public:
-  /// Loads the scenario text (SPEC §8) with the given plugin files. Throws std::runtime_error
+  /// Loads the scenario text (docs/scenario.md) with the given plugin files. Throws std::runtime_error
   /// with the kernel's message on invalid input or a refused plugin.
   explicit Harness(const std::string& scenarioYaml, std::vector<std::string> pluginFiles = {},
                    HarnessOptions options = {});
@@ -46,6 +46,11 @@ class RELACT_TESTING_API Harness {
   void runFor(double seconds);
   /// Ticks until the fact holds; false after `timeoutSeconds` of kernel time.
   bool runUntil(const std::string& text, double timeoutSeconds);
+  /// Starts the activity of `fact` and ticks until it reports error, fileerr or moveerr, or
+  /// `seconds` of kernel time pass; returns that state fact's msg ("" when there is none) and
+  /// removes the fact again. One line per case to test a plugin's parameter checks:
+  ///   CHECK(h.startError("(Blink){ duraton=1 }").find("unknown parameter duraton") == 0 ...);
+  std::string startError(const std::string& fact, double seconds = 1.0);
   /// Sends what Ctrl+C sends: interruptHandler(2) of every live activity, at the next tick.
   void interrupt();
   /// Hot reload (docs/hot-reload.md) of the plugin that provides activity type `name` (or whose
