@@ -41,7 +41,10 @@ def _plugin_folders(extra):
     if not _os.path.isdir(bundled):
         raise Error(f"relact: the plugin folder {bundled} does not exist "
                     "(set RELACT_PLUGIN_PATH to the folder of the bundled plugins)")
-    return [bundled] + [str(p) for p in (extra or [])]
+    # One folder may be given as a string or path: it is not a list of one-letter folders.
+    if isinstance(extra, (str, bytes, _os.PathLike)):
+        extra = [extra]
+    return [bundled] + [_os.fsdecode(p) for p in (extra or [])]
 
 
 class Session:
@@ -147,7 +150,7 @@ def open(scenario, clock=None, *, rules=True, facts=True, out=".", quiet=False, 
     clock: "lockstep" or "realtime" (default: the scenario's kernel.clock). rules / facts:
     whether the scenario's rules and initial facts are loaded (a script that is the strategy
     leaves them out). out: where activities write (KOMO's trajectory.dat). quiet: no kernel log
-    on stderr. plugin_path: extra plugin folders. Raises relact.InputError for a bad scenario.
+    on stderr. plugin_path: an extra plugin folder, or a list of them. Raises relact.InputError for a bad scenario.
     """
     return Session(scenario, clock, rules, facts, out, quiet, plugin_path)
 

@@ -1,4 +1,4 @@
-"""Ctrl+C while sessions are open (SPEC §4): the first one goes to the kernels as an interrupt
+"""Ctrl+C while sessions are open (docs/activities.md): the first one goes to the kernels as an interrupt
 (every live activity's interruptHandler(2), ABORT by default) and the script goes on; a second
 within 2 s closes every session (destructors run) and raises KeyboardInterrupt in the script.
 

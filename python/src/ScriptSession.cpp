@@ -107,7 +107,7 @@ void ScriptSession::onFact(const FactEvent& event) {
   try {
     fact = parseFact(event.fact, "kernel event");
   } catch (const std::exception&) {
-    return;  // the kernel prints facts that parse back (SPEC §2); nothing to count otherwise
+    return;  // the kernel prints facts that parse back (docs/facts-and-rules.md); nothing to count otherwise
   }
   if (fact.symbols.size() < 2 || !isStateName(fact.symbols.front())) return;
   const std::string key = tupleOf({fact.symbols.begin() + 1, fact.symbols.end()});
@@ -253,6 +253,19 @@ void ScriptSession::endWait(std::uint64_t id) {
   if (wait.condition.kind == WaitCondition::Kind::ActivityChange && wait.status == WaitStatus::Done)
     seenChanges_[wait.condition.activity] = changesOf(wait.condition.activity);
   waits_.erase(it);
+}
+
+void ScriptSession::noteSeen(const std::string& fact) {
+  Fact parsed;
+  try {
+    parsed = parseFact(fact, "fact");
+  } catch (const std::exception&) {
+    return;  // a pattern that held in realtime and is gone again: nothing was seen
+  }
+  if (parsed.symbols.size() < 2 || !isStateName(parsed.symbols.front())) return;
+  const std::string key = tupleOf({parsed.symbols.begin() + 1, parsed.symbols.end()});
+  std::lock_guard<std::mutex> lock(mutex_);
+  seenChanges_[key] = changesOf(key);
 }
 
 void ScriptSession::interrupt() { kernel_.requestInterrupt(); }

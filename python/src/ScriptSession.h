@@ -1,5 +1,5 @@
 #pragma once
-// A kernel driven by a script (thesis §5.2, SPEC §10): the kernel ticks on a thread of its own;
+// A kernel driven by a script (thesis §5.2, docs/scripting.md): the kernel ticks on a thread of its own;
 // in lockstep only while the script waits, so that simulated time passes exactly while the
 // script waits and what a script does is deterministic in simulated time; in realtime always.
 // Pure C++: the Python binding (module.cpp) adds the GIL and signal handling around it.
@@ -79,8 +79,11 @@ class ScriptSession {
   WaitStatus block(std::uint64_t id, double wallSeconds);
   /// Forgets a wait (finished or not).
   void endWait(std::uint64_t id);
+  /// The script has seen `fact` (waitFor returned it): when it is an activity's state fact, a
+  /// later waitForActivity of that activity waits for the next change.
+  void noteSeen(const std::string& fact);
 
-  /// Ctrl+C as SPEC §4 has it: the kernel calls interruptHandler(2) of every live activity.
+  /// Ctrl+C as docs/activities.md has it: the kernel calls interruptHandler(2) of every live activity.
   void interrupt();
   /// Stops the kernel thread and destroys every activity (destructors run). Idempotent.
   void close();

@@ -1,6 +1,6 @@
 // The Python binding of ScriptSession: module relact._relact (the package relact wraps it).
 // Waits release the GIL and wake every 50 ms to run Python's signal handlers, so that Ctrl+C
-// reaches the kernel (SPEC §4) and other Python threads go on while the kernel works.
+// reaches the kernel (docs/activities.md) and other Python threads go on while the kernel works.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -120,7 +120,10 @@ std::string waitForFacts(ScriptSession& session, const std::vector<std::string>&
   // The fact that holds, with its parameters (an error's msg): the first pattern that matches.
   for (const std::string& pattern : patterns) {
     std::vector<std::string> found = session.query(pattern);
-    if (!found.empty()) return found.front();
+    if (!found.empty()) {
+      session.noteSeen(found.front());
+      return found.front();
+    }
   }
   return patterns.front();  // realtime: it held when the wait ended and is gone again
 }

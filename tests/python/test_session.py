@@ -184,6 +184,32 @@ class BadInputTest(TempDirTest):
         self.assertIn(path + ":3", str(caught.exception))
         self.assertIn("factz", str(caught.exception))
 
+    def test_plugin_path_may_be_one_folder_as_a_string(self):
+        bundled = os.path.normpath(os.path.join(os.path.dirname(relact.__file__), "..", "..",
+                                                "relact", "plugins"))
+        saved = os.environ.get("RELACT_PLUGIN_PATH")
+        os.environ["RELACT_PLUGIN_PATH"] = self.out  # no bundled plugins: Timer comes from the string
+        try:
+            with timers(self.out, plugin_path=bundled) as s:
+                s.fact("(Timer a){ duration=0.2 }")
+                self.assertEqual(s.waitFor("(conv Timer a)", timeout=1), "(conv Timer a)")
+        finally:
+            if saved is None:
+                del os.environ["RELACT_PLUGIN_PATH"]
+            else:
+                os.environ["RELACT_PLUGIN_PATH"] = saved
+
+    def test_wait_for_activity_after_wait_for_waits_for_the_next_change(self):
+        with timers(self.out) as s:
+            s.fact("(Timer a){ duration=0.2 }")
+            self.assertEqual(s.waitFor("(conv Timer a)"), "(conv Timer a)")
+            # The script has seen (conv Timer a): it is not news to waitForActivity.
+            with self.assertRaises(relact.Timeout):
+                s.waitForActivity("(Timer a)", timeout=0.3)
+            s.fact("(Timer b){ duration=0.2 }")
+            self.assertEqual(s.waitFor("(running Timer b)"), "(running Timer b)")
+            self.assertEqual(s.waitForActivity("(Timer b)"), "(conv Timer b)")
+
     def test_an_unknown_clock_raises(self):
         with self.assertRaises(relact.InputError) as caught:
             relact.open(TIMERS, clock="fast", quiet=True)
