@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/Kernel.h"
+
 namespace relact::internal {
 namespace fs = std::filesystem;
 
@@ -59,7 +61,7 @@ bool isStateName(const std::string& name) {
   static const std::set<std::string> states = {"configure", "running", "conv", "abort",
                                                "error", "fileerr", "moveerr"};
   if (states.count(name)) return true;
-  // User states print as s<N> (SPEC §4).
+  // User states print as s<N> (docs/activities.md).
   return name.size() > 1 && name[0] == 's' &&
          std::all_of(name.begin() + 1, name.end(), [](unsigned char c) { return std::isdigit(c); });
 }
@@ -85,6 +87,18 @@ std::string nameProblem(const std::string& name) {
   std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
   if (lower.rfind("relact", 0) == 0)
     return "'" + name + "' starts with 'relact', which names relact's own targets";
+  return {};
+}
+
+/// The file of the bundled plugin that provides activity type `name`; empty when none does. A
+/// plugin of the same name would be refused next to it, and the bundled one would run instead.
+std::string bundledTypeFile(const std::string& name) {
+  KernelOptions options;
+  options.logStream = nullptr;
+  Kernel kernel(options);
+  kernel.load(Scenario{});
+  for (const ActivityType& type : kernel.pluginTypes())
+    if (type.name == name) return type.file;
   return {};
 }
 
@@ -238,6 +252,21 @@ std::string upperCase(std::string text) {
   return text;
 }
 
+/// "relact" when that name on PATH is this very executable, else this executable's full path:
+/// the printed commands must work as they are.
+std::string commandName() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const char* path = std::getenv("PATH");
+  std::istringstream folders(path ? path : "");
+  for (std::string folder; std::getline(folders, folder, ':');) {
+    if (folder.empty()) continue;
+    const fs::path candidate = fs::path(folder) / "relact";
+    if (fs::exists(candidate, ec)) return fs::equivalent(candidate, self, ec) ? "relact" : self.string();
+  }
+  return self.string();
+}
+
 void printNextSteps(const std::string& name, const fs::path& dir, bool threaded,
                     const std::vector<TemplateFile>& files) {
   std::printf("created %s: the %sactivity %s\n", dir.string().c_str(),
@@ -250,8 +279,8 @@ void printNextSteps(const std::string& name, const fs::path& dir, bool threaded,
   std::printf("  cmake -S %s -B %s/build -DCMAKE_PREFIX_PATH=%s\n", d.c_str(), d.c_str(),
               prefix.string().c_str());
   std::printf("  cmake --build %s/build && ctest --test-dir %s/build\n", d.c_str(), d.c_str());
-  std::printf("  relact run %s/%s.yaml --plugin-path %s/build\n", d.c_str(), name.c_str(),
-              d.c_str());
+  std::printf("  %s run %s/%s.yaml --plugin-path %s/build\n", commandName().c_str(), d.c_str(),
+              name.c_str(), d.c_str());
   std::printf("or move it to plugins/%s/ in the relact source tree.\n", name.c_str());
 }
 
@@ -261,6 +290,10 @@ int createActivity(const CommandLine& cl) {
   const std::string name = cl.positional.front();
   if (std::string problem = nameProblem(name); !problem.empty())
     throw NewActivityError(problem + "; NAME must be usable as the C++ class and fact symbol");
+  if (std::string file = bundledTypeFile(name); !file.empty())
+    throw NewActivityError("'" + name + "' is a bundled activity type (" + file +
+                           "): relact would refuse a second plugin of that name and run the " +
+                           "bundled one; choose another NAME");
   const bool threaded = cl.hasSwitch("threaded");
   const fs::path dir = cl.value("dir", name);
   std::error_code ec;

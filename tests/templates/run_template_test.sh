@@ -32,6 +32,7 @@ expect_refusal "'_Hidden' is reserved in C++" _Hidden
 expect_refusal "'test' is a target name CMake reserves" test
 expect_refusal "'log' is a name the generated code uses itself" log
 expect_refusal "'terms' is a name the generated code uses itself" terms --threaded
+expect_refusal "'Timer' is a bundled activity type" Timer
 expect_refusal "needs exactly one NAME" One Two
 expect_refusal "needs exactly one NAME"
 mkdir Taken; touch Taken/keep
@@ -46,7 +47,12 @@ RELACT_TEMPLATE_DIR="$work/broken" expect_refusal "$work/broken/threaded: the te
   Fine --threaded
 test ! -e Fine
 
-"$relact" new-activity Plain --dir plugins/Plain
+"$relact" new-activity Plain --dir plugins/Plain | tee created.txt
+# The printed run command works as printed: its first word is this relact, by name on PATH or
+# by its full path.
+printed="$(awk '$2 == "run" && $3 == "plugins/Plain/Plain.yaml" {print $1}' created.txt)"
+[ -n "$printed" ] && [ "$(realpath "$(command -v "$printed")")" = "$relact" ] \
+  || { echo "FAIL: new-activity printed '$printed' as the relact command"; exit 1; }
 "$relact" new-activity Spin --threaded --dir plugins/Spin
 if grep -rn '@[A-Z_]*@' plugins; then echo "FAIL: placeholders left in the generated files"; exit 1; fi
 test -f plugins/Plain/Plain.cpp && test -f plugins/Spin/tests/SpinTests.cpp
