@@ -81,7 +81,10 @@
     <parent link="link6"/><child link="link7"/>
     <origin xyz="0 0 0.081" rpy="0 0 0"/><axis xyz="0 0 1"/>
     <limit lower="-3.05433" upper="3.05433" effort="40" velocity="2.35619"/>
-    <dynamics damping="0.5"/>
+    <!-- link7 is light (0.3 kg, izz 3.75e-4 kg m^2): a damping of 0.5 would damp it faster than
+         the simulation's 1 ms step can follow, and the world would cap it (at 0.177-0.187,
+         depending on the configuration) with a warning on every run. -->
+    <dynamics damping="0.15"/>
   </joint>
   <link name="link7">
     <inertial><origin xyz="0 0 0.02250"/><mass value="0.3"/>

@@ -7,9 +7,11 @@
 #include <memory>
 
 #include "cli/ScenarioOptions.h"
+#include "cli/ShellTimelineFilter.h"
 #include "common/InputError.h"
 #include "core/EventLog.h"
 #include "core/Kernel.h"
+#include "relational/FactParser.h"
 
 namespace relact::internal {
 namespace fs = std::filesystem;
@@ -71,9 +73,13 @@ int runCommand(const CommandLine& cl) {
     std::unique_ptr<JsonEventLog> events;
     if (cl.has("events")) events = std::make_unique<JsonEventLog>(cl.value("events"));
     bool quiet = cl.hasSwitch("quiet");
+    TimelineFilter timeline;
+    addTimelinePatterns(timeline, cl.values("hide"), cl.values("show"));
     kernel.addListener([&](const FactEvent& e) {
       if (events) events->write(e);
-      if (!quiet) printTimelineLine(stdout, e);
+      if (quiet) return;
+      if (timeline.empty() || !timeline.hidden(parseFact(e.fact, "event")))
+        printTimelineLine(stdout, e);
     });
     installInterruptHandler(kernel);
     kernel.load(scenario);
@@ -97,6 +103,8 @@ int checkCommand(const CommandLine& cl) {
     for (const PluginError& e : kernel.pluginRefusals())
       std::fprintf(stderr, "relact: %s\n", e.what());
     if (!kernel.pluginRefusals().empty()) return kExitInvalid;
+    for (const std::string& w : kernel.scenarioWarnings())
+      std::fprintf(stderr, "relact: warning: %s\n", w.c_str());
     std::printf("%s: valid (%zu facts, %zu rules, %zu events)\n", scenario.file.c_str(),
                 scenario.facts.size(), scenario.rules.size(), scenario.events.size());
     return kExitGoal;

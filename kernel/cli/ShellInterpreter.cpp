@@ -249,8 +249,10 @@ void ShellInterpreter::hide(const std::string& pattern) {
     for (const std::string& p : hidden) std::fprintf(out_, "hidden: %s\n", p.c_str());
     return;
   }
-  if (auto p = parsePattern(pattern))
-    if (!filter_.hide(*p)) std::fprintf(out_, "hidden already: %s\n", p->tupleString().c_str());
+  if (auto p = parsePattern(pattern)) {
+    const bool added = filter_.hide(*p);
+    std::fprintf(out_, "%s: %s\n", added ? "hiding" : "hidden already", p->tupleString().c_str());
+  }
 }
 
 void ShellInterpreter::show(const std::string& pattern) {
@@ -258,9 +260,12 @@ void ShellInterpreter::show(const std::string& pattern) {
     error("show needs a pattern that hide was given (type hide to list them)");
     return;
   }
-  if (auto p = parsePattern(pattern))
-    if (!filter_.show(*p))
+  if (auto p = parsePattern(pattern)) {
+    if (filter_.show(*p))
+      std::fprintf(out_, "showing again: %s\n", p->tupleString().c_str());
+    else
       error("show: " + p->tupleString() + " was not hidden (type hide to list them)");
+  }
 }
 
 void ShellInterpreter::printHelp() {

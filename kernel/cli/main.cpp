@@ -17,6 +17,9 @@ const char* kUsage =
     "                           [--final-state FILE] [--plugin-path DIR]... [--out DIR] [--quiet]\n"
     "                           [--no-watch]   (default: reload a plugin when its file changes;\n"
     "                                           SIGHUP reloads every plugin)\n"
+    "                           [--hide PATTERN]... [--show PATTERN]...\n"
+    "                                          (leave matching changes out of the timeline,\n"
+    "                                           e.g. --hide '(pose _)'; --show prints some anyway)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
     "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
@@ -36,7 +39,8 @@ int main(int argc, char** argv) {
   }
   try {
     CommandLine cl = parseCommandLine(
-        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir"},
+        argc, argv,
+        {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir", "hide", "show"},
         {"quiet", "threaded", "no-watch"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);

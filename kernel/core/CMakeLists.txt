@@ -8,6 +8,7 @@ add_library(relact_kernel STATIC
   PluginReloader.cpp
   KernelReload.cpp
   Scenario.cpp
+  ScenarioWarnings.cpp
   SharedState.cpp
   YamlReader.cpp)
 add_library(relact::kernel ALIAS relact_kernel)

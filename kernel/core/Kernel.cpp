@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/InputError.h"
+#include "core/ScenarioWarnings.h"
 #include "core/WallClock.h"
 #include "relational/FactParser.h"
 #include "world/SimWorld.h"
@@ -79,6 +80,15 @@ KernelServices Kernel::services() {
   return s;
 }
 
+void Kernel::warnAboutLikelyMistakes(const std::vector<std::string>& pluginFolders) {
+  std::vector<std::string> types;
+  for (const ActivityType& t : loader_.types()) types.push_back(t.name);
+  scenarioWarnings_ = misplacedPluginFolders(pluginFolders);
+  for (std::string& w : unreadActivityLikeFacts(scenario_, types))
+    scenarioWarnings_.push_back(std::move(w));
+  for (const std::string& w : scenarioWarnings_) logger_.warning("scenario", w);
+}
+
 void Kernel::load(const Scenario& scenario) {
   scenario_ = scenario;
   if (scenario_.world && !scenario_.world.IsNull()) {
@@ -104,6 +114,7 @@ void Kernel::load(const Scenario& scenario) {
     }
   }
   for (const PluginError& e : refusals_) logger_.warning("plugins", e.what());
+  warnAboutLikelyMistakes(folders);
   if (options_.watchPlugins) {
     std::vector<std::string> files;
     for (const auto& [file, types] : loader_.files()) files.push_back(file);
@@ -309,7 +320,7 @@ void Kernel::stopActivity(const std::string& key) {
   startOrder_.erase(std::find(startOrder_.begin(), startOrder_.end(), key));
   if (!host->stop(options_.workerStopTimeout)) {
     logger_.error(key, "the worker did not stop within " +
-                           std::to_string(options_.workerStopTimeout) +
+                           formatNumber(options_.workerStopTimeout) +
                            " s; its library stays loaded until it does");
     zombies_.push_back(std::move(host));
   }
@@ -366,7 +377,7 @@ RunResult Kernel::run(double timeout, bool untilStopped) {
       break;
     }
     if (timeout > 0 && time() >= timeout - 1e-9) {
-      result = {RunOutcome::Timeout, "no goal after " + std::to_string(timeout) + " s", time()};
+      result = {RunOutcome::Timeout, "no goal after " + formatNumber(timeout) + " s", time()};
       break;
     }
     if (!untilStopped && !scenario_.goal && hosts_.empty() && !pendingEvents() &&

@@ -66,6 +66,8 @@ class Kernel {
   void load(const Scenario& scenario);
   const Scenario& scenario() const { return scenario_; }
   const std::vector<PluginError>& pluginRefusals() const { return refusals_; }
+  /// What load() found suspicious but valid (ScenarioWarnings.h); also logged as warnings.
+  const std::vector<std::string>& scenarioWarnings() const { return scenarioWarnings_; }
   PluginLoader& plugins() { return loader_; }
   Logger& logger() { return logger_; }
   World* world();
@@ -121,6 +123,7 @@ class Kernel {
   std::size_t liveActivities() const { return hosts_.size(); }
 
  private:
+  void warnAboutLikelyMistakes(const std::vector<std::string>& pluginFolders);
   void advanceClock();
   void advanceWorld();
   void fireScriptedEvents();
@@ -151,6 +154,7 @@ class Kernel {
   std::unique_ptr<ForwardChainer> chainer_;
   PluginLoader loader_;
   std::vector<PluginError> refusals_;
+  std::vector<std::string> scenarioWarnings_;
   std::unique_ptr<World> world_;
   SimWorld* simulation_ = nullptr;  ///< world_, as the kernel steps it
   std::map<std::string, std::unique_ptr<ActivityHost>> hosts_;

@@ -1,4 +1,4 @@
-// Hot reload (SPEC §5): the kernel thread's half. The reloader has loaded the new build on its
+// Hot reload (docs/hot-reload.md): the kernel thread's half. The reloader has loaded the new build on its
 // own thread; here, at a tick boundary, the build is swapped in and the live instances of its
 // types are destroyed and recreated for the very same facts.
 #include <algorithm>
@@ -101,7 +101,8 @@ void Kernel::applyReload(PreparedReload& prepared) {
   reloads_.fetch_add(1);
   if (oldTypes.empty()) return startWaitingActivities(prepared.file, newTypes);
   logger_.info("plugins", "reloaded " + prepared.file + "; restarting " +
-                              std::to_string(affected.size()) + " live instances");
+                              std::to_string(affected.size()) +
+                              (affected.size() == 1 ? " live instance" : " live instances"));
   double deadline = wallSeconds() + options_.workerStopTimeout;
   for (const std::string& key : affected) {
     if (hosts_.at(key)->suspendForReload())
@@ -122,7 +123,8 @@ void Kernel::startWaitingActivities(const std::string& file, const std::set<std:
         waiting.push_back(parseFact(text, "reload"));
   }
   logger_.info("plugins", "loaded " + file + ", new to this run; starting " +
-                              std::to_string(waiting.size()) + " waiting activities");
+                              std::to_string(waiting.size()) +
+                              (waiting.size() == 1 ? " waiting activity" : " waiting activities"));
   for (const Fact& fact : waiting)
     if (!hosts_.count(fact.tupleString())) startActivity(fact);
 }

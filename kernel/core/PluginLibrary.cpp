@@ -82,6 +82,14 @@ PluginLibrary::~PluginLibrary() {
   fs::remove(copy_, ignored);
 }
 
+bool isPluginFile(const std::string& file) {
+  try {
+    return !boost::dll::library_info(file).symbols(RELACT_ACTIVITY_SECTION).empty();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 bool isMappedIntoProcess(const std::string& path) {
   std::ifstream maps("/proc/self/maps");
   std::string line;

@@ -1,6 +1,6 @@
 #pragma once
 // One loaded plugin file. The file is copied to a unique path before loading so that a rebuild
-// may overwrite the original and the dynamic loader never hands back an old handle (SPEC §5).
+// may overwrite the original and the dynamic loader never hands back an old handle (docs/hot-reload.md).
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,13 +34,22 @@ class PluginError : public std::runtime_error {
  public:
   PluginError(const std::string& file, const std::string& reason)
       : std::runtime_error("plugin " + file + ": " + reason), file_(file), reason_(reason) {}
+  /// A refused plugin folder: "plugin folder FOLDER REASON".
+  static PluginError folder(const std::string& folder, const std::string& reason) {
+    return PluginError(folder, reason, "plugin folder " + folder + " " + reason);
+  }
   const std::string& file() const { return file_; }
   const std::string& reason() const { return reason_; }
 
  private:
+  PluginError(const std::string& file, const std::string& reason, const std::string& message)
+      : std::runtime_error(message), file_(file), reason_(reason) {}
   std::string file_;
   std::string reason_;
 };
+
+/// True when `file` is a shared library that exports an activity factory; loads nothing.
+bool isPluginFile(const std::string& file);
 
 /// True while a file at `path` is mapped into this process (/proc/self/maps).
 bool isMappedIntoProcess(const std::string& path);

@@ -15,7 +15,7 @@ std::vector<PluginError> PluginLoader::loadFolders(const std::vector<std::string
   for (const std::string& folder : folders) {
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) {
-      refused.emplace_back(folder, "plugin folder does not exist");
+      refused.push_back(PluginError::folder(folder, "does not exist"));
       continue;
     }
     std::vector<std::string> files;

@@ -1,6 +1,6 @@
 #pragma once
 // The relational state as the kernel shares it: activities change and read it from any thread;
-// one lock serialises writers, readers see a consistent snapshot (SPEC §4, Threads).
+// one lock serialises writers, readers see a consistent snapshot (docs/activities.md, Threads).
 #include <functional>
 #include <mutex>
 #include <shared_mutex>

@@ -1,4 +1,4 @@
-# The relational machine: facts, the indexed fact store, rules and forward chaining (SPEC §2, §3).
+# The relational machine: facts, the indexed fact store, rules and forward chaining (docs/facts-and-rules.md).
 add_library(relact_relational STATIC
   ChangedFact.cpp
   Fact.cpp

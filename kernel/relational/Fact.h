@@ -1,5 +1,5 @@
 #pragma once
-// A fact of the relational state (SPEC §2): a tuple of symbols, an optional parameter block,
+// A fact of the relational state (docs/facts-and-rules.md): a tuple of symbols, an optional parameter block,
 // an optional number, and a removal mark.
 #include <relact/Params.h>
 

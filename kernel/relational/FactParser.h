@@ -1,5 +1,5 @@
 #pragma once
-// Reads facts in the text syntax of SPEC §2:
+// Reads facts in the text syntax of docs/facts-and-rules.md:
 //   (Control pos endeff objA){ tol=.01 PD=[1,1,1,10] name="objA" fast=true }
 //   (go pickup objA objB)=2.5      (KOMO)!
 #include <string>

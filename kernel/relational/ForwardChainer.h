@@ -1,5 +1,5 @@
 #pragma once
-// Forward chaining of a rule set over the relational state to a fixpoint (SPEC §3).
+// Forward chaining of a rule set over the relational state to a fixpoint (docs/facts-and-rules.md).
 //
 // Evaluation is semi-naive and incremental: each step matches the rules only against the
 // facts added or removed since the previous step (the state's journal), joining the other

@@ -1,5 +1,5 @@
 #pragma once
-// The relational state (SPEC §5): the set of facts, indexed by predicate and by argument
+// The relational state (docs/hot-reload.md): the set of facts, indexed by predicate and by argument
 // position, with change events for the scheduler and a change journal for the rule engine.
 //
 // Storage: a fact is its slot, a few dozen bytes in a StableArray: the tuple's symbol ids (inline
@@ -71,7 +71,7 @@ class RelationalState {
 
   /// Adds a fact (its '!' is ignored). A new tuple, or a present tuple with other parameters or
   /// another value, gives true and a change event; an identical fact gives false.
-  /// std::invalid_argument if a symbol is not a valid symbol (SPEC §2).
+  /// std::invalid_argument if a symbol is not a valid symbol (docs/facts-and-rules.md).
   bool add(const Fact& fact);
   /// Removes the fact with this tuple; true if it was there.
   bool remove(const std::vector<std::string>& tuple);

@@ -1,5 +1,5 @@
 #pragma once
-// A first-order rule (SPEC §3): when every positive condition holds and no negated condition
+// A first-order rule (docs/facts-and-rules.md): when every positive condition holds and no negated condition
 // does, for some binding of its variables, the effects are applied once for that binding.
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Readers of rules: the `rules:` list of a scenario (SPEC §3, YAML) and rule files in the
+// Readers of rules: the `rules:` list of a scenario (docs/facts-and-rules.md, YAML) and rule files in the
 // original system's text format:
 //   # blocks world
 //   Rule { X, Y, { (on X Y) (clear X) } { (on X Y)! (inhand X) } }

@@ -22,6 +22,7 @@ add_executable(kernel_tests
   PluginLoaderTests.cpp
   ScenarioTests.cpp
   CommandTests.cpp
+  FirstUseTests.cpp
   HotReloadTests.cpp
   SdkHeaderTests.cpp
   Subprocess.cpp)

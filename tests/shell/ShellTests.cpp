@@ -300,10 +300,12 @@ TEST_CASE("piped commands: no prompt, no echo; answers and errors in order; exit
       "(ready)",
       "(running Timer b)",
       "no",                            // ? (nothing here)
+      "hiding: (running Timer _)",     // hide says what it did
       "+ (Timer c){ duration=1000 }",  // (running Timer c) is hidden
       "+ (configure Timer c)",
       "- (configure Timer c)",
       "(running Timer c)",  // ? (running Timer c)
+      "showing again: (running Timer _)",
   };
   CHECK(lines == expected);
   const std::string errors = readText(err);

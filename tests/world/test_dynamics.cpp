@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cmath>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "WorldTestUtil.h"
 
@@ -65,6 +67,19 @@ WorldSpec armWorld(const std::string& robot, const Eigen::VectorXd& q0) {
 }  // namespace
 
 TEST_SUITE("world.dynamics") {
+  TEST_CASE("the shipped robots load without a warning about their own URDF") {
+    const std::vector<std::pair<std::string, std::string>> robots = {
+        {"arm7.urdf", "[0, -0.4, 0, -2.0, 0, 1.6, 0.8]"},
+        {"arm7.urdf", "[0, 0, 0, 0, 0, 0, 0]"},
+        {"planar2.urdf", "[0, 0]"}};
+    for (const auto& [file, q0] : robots) {
+      CAPTURE(file);
+      auto world = SimWorld::create(relact::test::parseWorld(
+          "robot:\n  urdf: " + relact::test::robotPath(file) + "\n  q0: " + q0 + "\n"));
+      CHECK(world->warnings() == std::vector<std::string>{});
+    }
+  }
+
   TEST_CASE("a pendulum swings with the analytic period") {
     const TempFile urdf("pendulum.urdf", kPendulumUrdf);
     const double amplitude = 0.1, m = 1, L = 0.5, I = 0.001 + m * L * L;

@@ -1,0 +1,136 @@
+#include "core/ScenarioWarnings.h"
+
+#include <algorithm>
+#include <cctype>
+#include <deque>
+#include <filesystem>
+
+#include "core/PluginLibrary.h"
+#include "relact/ParamCheck.h"
+
+namespace relact::internal {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A symbol that matches any other: `_`, `?X`, or a variable the rule declares.
+bool isWildcard(const std::string& symbol, const std::vector<std::string>& vars) {
+  return symbol == "_" || (!symbol.empty() && symbol[0] == '?') ||
+         std::find(vars.begin(), vars.end(), symbol) != vars.end();
+}
+
+struct Pattern {
+  const Fact* fact;
+  const std::vector<std::string>* vars;
+};
+
+/// Whether the pattern can match the fact for some binding (bindings are not kept consistent
+/// across positions: the warning must never be wrong about a fact that is read).
+bool canMatch(const Pattern& reader, const Pattern& written) {
+  const auto& r = reader.fact->symbols;
+  const auto& w = written.fact->symbols;
+  if (r.size() != w.size()) return false;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (r[i] != w[i] && !isWildcard(r[i], *reader.vars) && !isWildcard(w[i], *written.vars))
+      return false;
+  return true;
+}
+
+std::vector<Pattern> readers(const Scenario& s, const std::vector<std::string>& none) {
+  std::vector<Pattern> out;
+  for (const Rule& rule : s.rules)
+    for (const Fact& c : rule.conditions) out.push_back({&c, &rule.vars});
+  if (s.goal) out.push_back({&*s.goal, &none});
+  for (const Fact& f : s.fail) out.push_back({&f, &none});
+  for (const ScriptedEvent& e : s.events)
+    if (e.when) out.push_back({&*e.when, &none});
+  return out;
+}
+
+std::vector<Pattern> writtenFacts(const Scenario& s, const std::vector<std::string>& none) {
+  std::vector<Pattern> out;
+  for (const Fact& f : s.facts) out.push_back({&f, &none});
+  for (const Fact& f : s.rules.facts()) out.push_back({&f, &none});
+  for (const Rule& rule : s.rules)
+    for (const Fact& e : rule.effects)
+      if (!e.negated) out.push_back({&e, &rule.vars});
+  for (const ScriptedEvent& e : s.events)
+    if (e.fact && !e.fact->negated) out.push_back({&*e.fact, &none});
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> unreadActivityLikeFacts(const Scenario& scenario,
+                                                 const std::vector<std::string>& types) {
+  const std::vector<std::string> none;
+  const std::vector<Pattern> read = readers(scenario, none);
+  std::vector<std::string> warnings, warned;
+  for (const Pattern& w : writtenFacts(scenario, none)) {
+    const std::string& predicate = w.fact->symbols.front();
+    if (isWildcard(predicate, *w.vars)) continue;
+    if (std::find(types.begin(), types.end(), predicate) != types.end()) continue;
+    const std::string guess = closestName(predicate, types);
+    const bool capitalised = std::isupper(static_cast<unsigned char>(predicate.front())) != 0;
+    if (guess.empty() && !capitalised) continue;
+    if (std::any_of(read.begin(), read.end(), [&](const Pattern& r) { return canMatch(r, w); }))
+      continue;
+    const std::string text = w.fact->tupleString();
+    if (std::find(warned.begin(), warned.end(), text) != warned.end()) continue;
+    warned.push_back(text);
+    warnings.push_back(scenario.file + ": " + text + " starts no activity: no activity type '" +
+                       predicate + "' is loaded" +
+                       (guess.empty() ? "" : " (did you mean " + guess + "?)") +
+                       ", and no rule, goal, fail pattern or event reads it");
+  }
+  return warnings;
+}
+
+namespace {
+
+bool holdsPlugin(const fs::path& folder) {
+  std::error_code ec;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.is_regular_file(ec) && entry.path().extension() == ".so") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return std::any_of(files.begin(), files.end(),
+                     [](const fs::path& f) { return isPluginFile(f.string()); });
+}
+
+/// The nearest folder below `top` (breadth first, at most `depth` levels) that holds a plugin.
+std::string pluginFolderBelow(const fs::path& top, int depth) {
+  std::deque<std::pair<fs::path, int>> queue{{top, 0}};
+  int visited = 0;
+  while (!queue.empty() && visited++ < 500) {
+    auto [folder, level] = queue.front();
+    queue.pop_front();
+    if (level > 0 && holdsPlugin(folder)) return folder.string();
+    if (level == depth) continue;
+    std::error_code ec;
+    std::vector<fs::path> children;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+      if (entry.is_directory(ec) && entry.path().filename().string().front() != '.')
+        children.push_back(entry.path());
+    std::sort(children.begin(), children.end());
+    for (const fs::path& child : children) queue.emplace_back(child, level + 1);
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<std::string> misplacedPluginFolders(const std::vector<std::string>& folders) {
+  std::vector<std::string> warnings;
+  for (const std::string& folder : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec) || holdsPlugin(folder)) continue;
+    const std::string below = pluginFolderBelow(folder, 3);
+    if (!below.empty())
+      warnings.push_back("plugin folder " + folder + " holds no plugin, but " + below +
+                         " does: did you mean --plugin-path " + below + "?");
+  }
+  return warnings;
+}
+
+}  // namespace relact::internal
