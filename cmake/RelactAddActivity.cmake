@@ -1,6 +1,6 @@
 # relact_add_activity(NAME SOURCES src... [LIBRARIES lib...] [OUTPUT_DIRECTORY dir] [NO_INSTALL])
 # Builds an activity plugin: a MODULE library NAME.so linked to relact::sdk, with hidden
-# visibility and -fno-gnu-unique so that hot reload can really unload it (SPEC §5).
+# visibility and -fno-gnu-unique so that hot reload can really unload it (docs/hot-reload.md).
 function(relact_add_activity NAME)
   cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)

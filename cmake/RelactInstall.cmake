@@ -1,4 +1,4 @@
-# The installed layout (SPEC §8) and its mirror in the build tree: <prefix>/lib/cmake/relact holds
+# The installed layout (docs/scenario.md) and its mirror in the build tree: <prefix>/lib/cmake/relact holds
 # the package (relact::sdk, relact::testing when built, relact_add_activity),
 # <prefix>/share/relact/templates what `relact new-activity` copies.
 include(CMakePackageConfigHelpers)

@@ -34,3 +34,14 @@ if ! { mkdir -p "$site_dir" && echo "$pylib" > "$site_dir/relact.pth"; } 2>/dev/
   mkdir -p "$site_dir" && echo "$pylib" > "$site_dir/relact.pth"
 fi
 echo "relact setup: python3 imports relact from $pylib ($site_dir/relact.pth)"
+
+# `relact` by name: a symlink in /usr/local/bin when this user may write there (root on a fresh
+# machine) and no other relact is installed there; otherwise the one line that does it.
+bin_dir="$(cd "$build" && pwd)/bin"
+link=/usr/local/bin/relact
+if [ -w "$(dirname "$link")" ] && { [ ! -e "$link" ] || [ -L "$link" ]; }; then
+  ln -sfn "$bin_dir/relact" "$link"
+  echo "relact setup: $link -> $bin_dir/relact"
+else
+  echo "relact setup: to run relact by name, add to your shell: export PATH=\"$bin_dir:\$PATH\""
+fi
