@@ -105,6 +105,16 @@ int checkCommand(const CommandLine& cl) {
     if (!kernel.pluginRefusals().empty()) return kExitInvalid;
     for (const std::string& w : kernel.scenarioWarnings())
       std::fprintf(stderr, "relact: warning: %s\n", w.c_str());
+    // A bad fact or parameter (error) is invalid input; a missing file or a robot out of place
+    // (fileerr, moveerr) may be what the scenario is about, so it is a warning.
+    bool invalid = false;
+    for (const std::string& f : kernel.configureInitialActivities()) {
+      const bool error = f.rfind("(error ", 0) == 0;
+      invalid = invalid || error;
+      std::fprintf(stderr, "relact: %s%s: an initial activity does not start: %s\n",
+                   error ? "" : "warning: ", scenario.file.c_str(), f.c_str());
+    }
+    if (invalid) return kExitInvalid;
     std::printf("%s: valid (%zu facts, %zu rules, %zu events)\n", scenario.file.c_str(),
                 scenario.facts.size(), scenario.rules.size(), scenario.events.size());
     return kExitGoal;

@@ -37,6 +37,16 @@ void ActivityHost::start() {
   if (!outcome.ok) fail(outcome, "start");
 }
 
+void ActivityHost::configureOnly() {
+  setState(CONFIGURE, "");
+  Outcome outcome;
+  instance_ = type_.factory->create(&outcome);
+  if (!instance_) return fail(outcome, "constructor");
+  outcome = instance_->configure(this, key_, fact_.symbols, fact_.params);
+  if (!outcome.ok) return fail(outcome, "configure");
+  if (stateNumber() == CONFIGURE) setKernelState(RUNNING, "");
+}
+
 void ActivityHost::step(double dt) {
   if (!instance_ || failed_ || suspended_) return;
   Outcome outcome = instance_->step(dt);

@@ -32,6 +32,9 @@ class ActivityHost final : public ActivityContext {
 
   /// Builds the instance, configures it and sets RUNNING (or the state configure chose).
   void start();
+  /// As start(), without starting a worker: what `relact check` does to see whether an
+  /// activity accepts its fact and parameters. stop() it afterwards.
+  void configureOnly();
   void step(double dt);
   void interrupt(int signum);
   /// Stops the worker (waiting up to timeout s) and destroys the instance; removes the state

@@ -7,6 +7,7 @@ add_library(relact_kernel STATIC
   PluginLoader.cpp
   PluginReloader.cpp
   KernelReload.cpp
+  KernelCheck.cpp
   Scenario.cpp
   ScenarioWarnings.cpp
   SharedState.cpp

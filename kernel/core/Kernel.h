@@ -66,6 +66,10 @@ class Kernel {
   void load(const Scenario& scenario);
   const Scenario& scenario() const { return scenario_; }
   const std::vector<PluginError>& pluginRefusals() const { return refusals_; }
+  /// For `relact check` (KernelCheck.cpp): builds and configures, then destroys, an instance for
+  /// every initial fact that names an activity type, without ticking or starting a worker;
+  /// returns the ones that ended in error, fileerr or moveerr, as their state facts.
+  std::vector<std::string> configureInitialActivities();
   /// What load() found suspicious but valid (ScenarioWarnings.h); also logged as warnings.
   const std::vector<std::string>& scenarioWarnings() const { return scenarioWarnings_; }
   PluginLoader& plugins() { return loader_; }

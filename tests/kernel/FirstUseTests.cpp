@@ -115,3 +115,18 @@ TEST_CASE("the README's events line is what the events file holds") {
   CAPTURE(line);
   CHECK(contains(readFile(events), line + "\n"));
 }
+
+TEST_CASE("check configures the initial activities: a misspelt or mistyped parameter is invalid") {
+  TempScenario s("name: typo\nfacts: ['(Timer first){ duraton=0.5 }', '(Timer ok){ duration=1 }']\n");
+  ProcessResult check = runRelact({"check", s.file});
+  CHECK(check.exitCode == 2);
+  CHECK(contains(check.err, s.file + ": an initial activity does not start: (error Timer first){ "
+                                     "msg=\"Timer: unknown parameter duraton=0.5; did you mean "
+                                     "duration?"));
+  CHECK_FALSE(contains(check.err, "Timer ok"));
+  CHECK_FALSE(contains(check.out, "valid"));
+  TempScenario typed("name: typed\nfacts: ['(Timer){ duration=\"0.5\" }']\n");
+  ProcessResult wrong = runRelact({"check", typed.file});
+  CHECK(wrong.exitCode == 2);
+  CHECK(contains(wrong.err, "parameter duration must be a number, got \\\"0.5\\\" (a string)"));
+}

@@ -43,10 +43,13 @@ struct KOMO : ThreadedActivity {
     if (!stopRequested()) changeState(CONV);
   }
 
-  komo::Specs readSpecs() {
+  void configure() override {
     // Its parameters name the specs file: a wrong one is a file error, as a missing file is.
     if (auto e = paramCheckError("KOMO", params, {{"specs", ParamType::String}}); !e.empty())
       throw FileException(e);
+  }
+
+  komo::Specs readSpecs() {
     auto name = params.string("specs");
     if (!name) throw FileException("KOMO: parameter specs=\"FILE\" missing");
     try {
