@@ -57,6 +57,11 @@ TEST_CASE("A hot reload rebuilds the Timer for the same fact; its time starts ag
   const double reloadedAt = h.time();
   REQUIRE(h.runUntil("(conv Timer)", 1.0));
   CHECK(h.time() - reloadedAt > 0.4);  // a new instance (else 0.2 s): only facts survive a reload
+  bool said = false;
+  for (const std::string& line : h.log())
+    said = said || line.find("; restarting 1 live instance") != std::string::npos;
+  CHECK(said);
+  for (const std::string& line : h.log()) CHECK(line.find("1 live instances") == std::string::npos);
 }
 
 namespace {
