@@ -50,6 +50,14 @@ void writeFinalState(const std::string& path, const std::vector<std::string>& fa
   for (const std::string& f : facts) out << f << "\n";
 }
 
+/// The folder an output file goes to exists afterwards, as --out's does: `--events
+/// build/out/e.jsonl` works in a fresh clone.
+void createParentFolder(const std::string& file) {
+  const fs::path parent = fs::path(file).parent_path();
+  std::error_code ignored;  // a folder that cannot be made is reported when the file is opened
+  if (!parent.empty()) fs::create_directories(parent, ignored);
+}
+
 int exitCodeFor(const RunResult& r) {
   switch (r.outcome) {
     case RunOutcome::Goal:
@@ -71,6 +79,8 @@ int runCommand(const CommandLine& cl) {
     fs::create_directories(options.outputDir);
     Kernel kernel(options);
     std::unique_ptr<JsonEventLog> events;
+    for (const char* file : {"events", "final-state"})
+      if (cl.has(file)) createParentFolder(cl.value(file));
     if (cl.has("events")) events = std::make_unique<JsonEventLog>(cl.value("events"));
     bool quiet = cl.hasSwitch("quiet");
     TimelineFilter timeline;

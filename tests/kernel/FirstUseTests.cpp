@@ -130,3 +130,14 @@ TEST_CASE("check configures the initial activities: a misspelt or mistyped param
   CHECK(wrong.exitCode == 2);
   CHECK(contains(wrong.err, "parameter duration must be a number, got \\\"0.5\\\" (a string)"));
 }
+
+TEST_CASE("run makes the folders of --events and --final-state, as it does for --out") {
+  TempScenario scratch("");
+  const std::string events = (scratch.dir / "new" / "events.jsonl").string();
+  const std::string final = (scratch.dir / "other" / "final.txt").string();
+  ProcessResult r = runRelact({"run", data("timer_goal.yaml"), "--events", events,
+                               "--final-state", final, "--quiet"});
+  CHECK(r.exitCode == 0);
+  CHECK(contains(readFile(events), "(conv Timer second)"));
+  CHECK(contains(readFile(final), "(conv Timer second)"));
+}
