@@ -262,7 +262,8 @@ std::string commandName() {
   for (std::string folder; std::getline(folders, folder, ':');) {
     if (folder.empty()) continue;
     const fs::path candidate = fs::path(folder) / "relact";
-    if (fs::exists(candidate, ec)) return fs::equivalent(candidate, self, ec) ? "relact" : self.string();
+    if (fs::exists(candidate, ec))
+      return fs::equivalent(candidate, self, ec) ? "relact" : self.string();
   }
   return self.string();
 }

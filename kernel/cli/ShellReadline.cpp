@@ -32,7 +32,7 @@ class ReadlineEditor : public LineEditor {
         handler_(std::move(handler)),
         completer_(std::move(completer)) {
     rl_readline_name = "relact";
-    rl_catch_signals = 0;  // Ctrl+C is the kernel's interrupt (docs/activities.md), handled by the shell
+    rl_catch_signals = 0;  // Ctrl+C is the kernel's interrupt, handled by the shell
     rl_attempted_completion_function = onReadlineComplete;
     using_history();
     stifle_history(kHistoryLines);

@@ -19,7 +19,7 @@ const char* kUsage =
     "                                           SIGHUP reloads every plugin)\n"
     "                           [--hide PATTERN]... [--show PATTERN]...\n"
     "                                          (leave matching changes out of the timeline,\n"
-    "                                           e.g. --hide '(pose _)'; --show prints some anyway)\n"
+    "                                           e.g. --hide '(pose _)'; --show: print anyway)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
     "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"

@@ -1,6 +1,6 @@
-// Hot reload (docs/hot-reload.md): the kernel thread's half. The reloader has loaded the new build on its
-// own thread; here, at a tick boundary, the build is swapped in and the live instances of its
-// types are destroyed and recreated for the very same facts.
+// Hot reload (docs/hot-reload.md): the kernel thread's half. The reloader has loaded the new build
+// on its own thread; here, at a tick boundary, the build is swapped in and the live instances of
+// its types are destroyed and recreated for the very same facts.
 #include <algorithm>
 #include <filesystem>
 #include <set>

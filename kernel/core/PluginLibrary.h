@@ -1,6 +1,7 @@
 #pragma once
 // One loaded plugin file. The file is copied to a unique path before loading so that a rebuild
-// may overwrite the original and the dynamic loader never hands back an old handle (docs/hot-reload.md).
+// may overwrite the original and the dynamic loader never hands back an old handle
+// (docs/hot-reload.md).
 #include <memory>
 #include <string>
 #include <vector>

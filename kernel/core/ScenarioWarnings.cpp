@@ -92,7 +92,8 @@ bool holdsPlugin(const fs::path& folder) {
   std::error_code ec;
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folder, ec))
-    if (entry.is_regular_file(ec) && entry.path().extension() == ".so") files.push_back(entry.path());
+    if (entry.is_regular_file(ec) && entry.path().extension() == ".so")
+      files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return std::any_of(files.begin(), files.end(),
                      [](const fs::path& f) { return isPluginFile(f.string()); });

@@ -1,6 +1,6 @@
 #pragma once
-// A fact of the relational state (docs/facts-and-rules.md): a tuple of symbols, an optional parameter block,
-// an optional number, and a removal mark.
+// A fact of the relational state (docs/facts-and-rules.md): a tuple of symbols, an optional
+// parameter block, an optional number, and a removal mark.
 #include <relact/Params.h>
 
 #include <optional>

@@ -116,7 +116,8 @@ bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optiona
     Fact* old = slots_[present].fact.load(std::memory_order_relaxed);
     if (sameExtras(old, params, value)) return false;
     // Same tuple, new parameters or value: an update. Matching looks at tuples only, so the
-    // rule engine's journal does not see it (it is no new activation, docs/facts-and-rules.md refraction).
+    // rule engine's journal does not see it (it is no new activation, docs/facts-and-rules.md
+    // refraction).
     snapshotPending(present);
     Fact& fact = old ? *old : const_cast<Fact&>(factOf(present));
     fact.params = std::move(params);

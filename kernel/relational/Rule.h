@@ -1,6 +1,6 @@
 #pragma once
-// A first-order rule (docs/facts-and-rules.md): when every positive condition holds and no negated condition
-// does, for some binding of its variables, the effects are applied once for that binding.
+// A first-order rule (docs/facts-and-rules.md): when every positive condition holds and no negated
+// condition does, for some binding of its variables, the effects are applied once for that binding.
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// Readers of rules: the `rules:` list of a scenario (docs/facts-and-rules.md, YAML) and rule files in the
-// original system's text format:
+// Readers of rules: the `rules:` list of a scenario (docs/facts-and-rules.md, YAML) and rule files
+// in the original system's text format:
 //   # blocks world
 //   Rule { X, Y, { (on X Y) (clear X) } { (on X Y)! (inhand X) } }
 //   (on a b)            facts may stand between the rules

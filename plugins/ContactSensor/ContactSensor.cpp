@@ -1,5 +1,5 @@
-// ContactSensor (docs/activities.md, thesis §4.2): a simulated sensor that reports the world's robot-object
-// contacts as facts (docs/sensors.md).
+// ContactSensor (docs/activities.md, thesis §4.2): a simulated sensor that reports the world's
+// robot-object contacts as facts (docs/sensors.md).
 //   (ContactSensor){ links="link6 link7" objects="objA" }
 // While its fact holds: (contact LINK OBJ) while World::contacts() reports that link touching
 // that object; the fact goes when the contact ends, and all of them go with the sensor's fact.

@@ -1,4 +1,5 @@
-// Control (docs/activities.md, thesis §4.3.1): a PD law in task space, executed through the joint driver.
+// Control (docs/activities.md, thesis §4.3.1): a PD law in task space, executed through the joint
+// driver.
 //   (Control pos FRAME TARGET){ tol=.01 PD=[1,1,1,10] offset=[0,0,0] }  frame to an object
 //   (Control pos FRAME){ target=[x,y,z] tol=.01 }                       frame to a point
 //   (Control qItself){ target=[q1,...,qn] tol=.01 }                      joint-space target
@@ -24,9 +25,12 @@ struct Control : relact::ActivityS {
       throw relact::ActivityException(
           "Control: expected (Control pos FRAME TARGET) or (Control qItself), got " + fact);
     using relact::ParamType;
-    checkParams({{"tol", ParamType::Number}, {"PD", ParamType::Array},
-                 {"stuck_time", ParamType::Number}, {"max_lead", ParamType::Number},
-                 {"dls_damping", ParamType::Number}, {"offset", ParamType::Array},
+    checkParams({{"tol", ParamType::Number},
+                 {"PD", ParamType::Array},
+                 {"stuck_time", ParamType::Number},
+                 {"max_lead", ParamType::Number},
+                 {"dls_damping", ParamType::Number},
+                 {"offset", ParamType::Array},
                  {"target", ParamType::Array}});
     relact::Robot& r = robot();
     const relact::KinematicModel& m = r.model();

@@ -44,8 +44,10 @@ std::vector<std::string> objectsParam(const ActivityS& a, const std::vector<std:
 
 DetectorParams readDetectorParams(const ActivityS& a, const std::vector<std::string>& world) {
   // A typo such as nosie=0.1 would otherwise silently mean "no noise".
-  a.checkParams({{"objects", ParamType::String}, {"on_tol", ParamType::Number},
-                 {"noise", ParamType::Number}, {"rate", ParamType::Number},
+  a.checkParams({{"objects", ParamType::String},
+                 {"on_tol", ParamType::Number},
+                 {"noise", ParamType::Number},
+                 {"rate", ParamType::Number},
                  {"seed", ParamType::Number}});
   DetectorParams p;
   p.rate = a.positiveParam("rate", 10.0);

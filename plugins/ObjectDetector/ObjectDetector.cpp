@@ -1,5 +1,5 @@
-// ObjectDetector (docs/activities.md, thesis §4.2): a simulated sensor that reports the world's ground truth
-// as facts, with Gaussian noise on the positions (docs/sensors.md).
+// ObjectDetector (docs/activities.md, thesis §4.2): a simulated sensor that reports the world's
+// ground truth as facts, with Gaussian noise on the positions (docs/sensors.md).
 //   (ObjectDetector){ rate=10 noise=0.002 seed=1 objects="objA table" on_tol=0.01 }
 // While its fact holds: (object X) for every detected object, (pose X){ pos=[x,y,z] } updated
 // `rate` times a second, (on X Y) while X rests on Y (from the true poses, so that the noise

@@ -1,4 +1,5 @@
-// runTrajectory (docs/activities.md, thesis §5.1): follows a trajectory file through the joint driver.
+// runTrajectory (docs/activities.md, thesis §5.1): follows a trajectory file through the joint
+// driver.
 //   (runTrajectory){ file="trajectory.dat" start_tol=0.05 track_tol=0.1 settle_time=2 }
 // FILEERR: the file is missing, empty, malformed or of the wrong dimension.
 // MOVEERR: the robot is not within start_tol of the first row, or the tracking error
@@ -26,8 +27,10 @@ double maxAbsDiff(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::Ind
 struct RunTrajectory : relact::ActivityS {
   void configure() override {
     using relact::ParamType;
-    checkParams({{"file", ParamType::String}, {"start_tol", ParamType::Number},
-                 {"track_tol", ParamType::Number}, {"settle_time", ParamType::Number},
+    checkParams({{"file", ParamType::String},
+                 {"start_tol", ParamType::Number},
+                 {"track_tol", ParamType::Number},
+                 {"settle_time", ParamType::Number},
                  {"backoff", ParamType::Number}});
     file_ = params.stringOr("file", "trajectory.dat");
     startTol_ = positiveParam("start_tol", 0.05);

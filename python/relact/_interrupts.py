@@ -1,5 +1,5 @@
-"""Ctrl+C while sessions are open (docs/activities.md): the first one goes to the kernels as an interrupt
-(every live activity's interruptHandler(2), ABORT by default) and the script goes on; a second
+"""Ctrl+C while sessions are open (docs/activities.md): the first one goes to the kernels as an
+interrupt (every live activity's interruptHandler(2), ABORT by default) and the script goes on; a second
 within 2 s closes every session (destructors run) and raises KeyboardInterrupt in the script.
 
 The handler is installed only from the main thread and only over Python's default handler, so a

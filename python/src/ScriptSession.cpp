@@ -107,7 +107,8 @@ void ScriptSession::onFact(const FactEvent& event) {
   try {
     fact = parseFact(event.fact, "kernel event");
   } catch (const std::exception&) {
-    return;  // the kernel prints facts that parse back (docs/facts-and-rules.md); nothing to count otherwise
+    return;  // the kernel prints facts that parse back (docs/facts-and-rules.md); nothing to count
+             // otherwise
   }
   if (fact.symbols.size() < 2 || !isStateName(fact.symbols.front())) return;
   const std::string key = tupleOf({fact.symbols.begin() + 1, fact.symbols.end()});

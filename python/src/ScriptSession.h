@@ -1,6 +1,6 @@
 #pragma once
-// A kernel driven by a script (thesis §5.2, docs/scripting.md): the kernel ticks on a thread of its own;
-// in lockstep only while the script waits, so that simulated time passes exactly while the
+// A kernel driven by a script (thesis §5.2, docs/scripting.md): the kernel ticks on a thread of its
+// own; in lockstep only while the script waits, so that simulated time passes exactly while the
 // script waits and what a script does is deterministic in simulated time; in realtime always.
 // Pure C++: the Python binding (module.cpp) adds the GIL and signal handling around it.
 #include <condition_variable>
@@ -83,7 +83,8 @@ class ScriptSession {
   /// later waitForActivity of that activity waits for the next change.
   void noteSeen(const std::string& fact);
 
-  /// Ctrl+C as docs/activities.md has it: the kernel calls interruptHandler(2) of every live activity.
+  /// Ctrl+C as docs/activities.md has it: the kernel calls interruptHandler(2) of every live
+  /// activity.
   void interrupt();
   /// Stops the kernel thread and destroys every activity (destructors run). Idempotent.
   void close();

@@ -2,7 +2,8 @@
 // working example of every lifecycle method; replace the example work with yours.
 //   (@NAME@){ duration=1 }   works for `duration` seconds, then converges: (conv @NAME@)
 //   (hold @NAME@)            while this fact holds, the work pauses
-// Errors: an unknown parameter, or a duration that is not a number > 0, gives (error @NAME@){ msg="..." }.
+// Errors: an unknown parameter, or a duration that is not a number > 0, gives
+// (error @NAME@){ msg="..." }.
 #include <relact/sdk.h>
 
 #include <string>

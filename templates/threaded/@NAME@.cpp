@@ -4,7 +4,8 @@
 //   (@NAME@){ terms=1000000 }   sums 1/k² for k = 1..terms (it tends to π²/6) on the worker,
 //                               then sets (result @NAME@){ value=... } and converges
 // Ctrl+C or removing the fact stops the worker early: (abort @NAME@), no result.
-// Errors: an unknown parameter, or terms that is not a whole number > 0 gives (error @NAME@){ msg="..." }.
+// Errors: an unknown parameter, or terms that is not a whole number > 0, gives
+// (error @NAME@){ msg="..." }.
 #include <relact/sdk.h>
 
 #include <atomic>

@@ -13,10 +13,13 @@ namespace {
 Harness arm(const std::string& q0) {
   HarnessOptions o;
   o.baseDir = RELACT_CONFIGS_DIR;
-  return Harness("kernel: { rate_hz: 100 }\n"
-                 "world:\n  robot:\n    urdf: robots/arm7.urdf\n    q0: " + q0 + "\n"
-                 "    frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }\n",
-                 {FRAMEPOSITION_PLUGIN}, o);
+  return Harness(
+      "kernel: { rate_hz: 100 }\n"
+      "world:\n  robot:\n    urdf: robots/arm7.urdf\n    q0: " +
+          q0 +
+          "\n"
+          "    frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }\n",
+      {FRAMEPOSITION_PLUGIN}, o);
 }
 }  // namespace
 

@@ -1,10 +1,10 @@
 // What a first-time user runs into (issue 18): the run's timeline filter, warnings about facts
 // that start nothing and plugin folders one level too high, and the wording of messages.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "Subprocess.h"
 
@@ -12,7 +12,9 @@ using namespace relact::test;
 namespace fs = std::filesystem;
 
 namespace {
-std::string data(const char* name) { return std::string(TEST_DATA_DIR) + "/" + name; }
+std::string data(const char* name) {
+  return std::string(TEST_DATA_DIR) + "/" + name;
+}
 
 /// A scenario file with `text`, in a fresh folder that is removed with it.
 struct TempScenario {
@@ -41,9 +43,9 @@ TEST_CASE("run --hide PATTERN (repeatable) leaves changes out of the timeline; -
   ProcessResult all = runRelact({"run", data("timer_goal.yaml")});
   REQUIRE(all.exitCode == 0);
   CHECK(contains(all.out, "+ (running Timer)"));
-  ProcessResult hidden = runRelact({"run", data("timer_goal.yaml"), "--hide", "(running Timer _)",
-                                    "--hide", "configure Timer _", "--hide", "(running Timer)",
-                                    "--hide", "configure Timer"});
+  ProcessResult hidden =
+      runRelact({"run", data("timer_goal.yaml"), "--hide", "(running Timer _)", "--hide",
+                 "configure Timer _", "--hide", "(running Timer)", "--hide", "configure Timer"});
   CHECK(hidden.exitCode == 0);
   CHECK_FALSE(contains(hidden.out, "(running Timer"));
   CHECK_FALSE(contains(hidden.out, "(configure Timer"));
@@ -70,13 +72,15 @@ TEST_CASE("check and run warn about a fact that starts nothing and that nothing 
   CHECK(check.exitCode == 0);
   CHECK(contains(check.out, "valid"));
   CHECK(contains(check.err, "warning: " + s.file + ": (Blink) starts no activity"));
-  CHECK(contains(check.err, "(timer x) starts no activity: no activity type 'timer' is loaded "
-                            "(did you mean Timer?)"));
+  CHECK(contains(check.err,
+                 "(timer x) starts no activity: no activity type 'timer' is loaded "
+                 "(did you mean Timer?)"));
   CHECK_FALSE(contains(check.err, "(Ready)"));   // a rule reads it
   CHECK_FALSE(contains(check.err, "(on a b)"));  // an ordinary fact
   // The goal reads (Timr first)'s state, not the fact: it is still a typo for Timer.
-  CHECK(contains(check.err, "(Timr first) starts no activity: no activity type 'Timr' is loaded "
-                            "(did you mean Timer?)"));
+  CHECK(contains(check.err,
+                 "(Timr first) starts no activity: no activity type 'Timr' is loaded "
+                 "(did you mean Timer?)"));
   ProcessResult run = runRelact({"run", s.file, "--quiet"});
   CHECK(run.exitCode == 1);
   CHECK(contains(run.err, "(did you mean Timer?)"));
@@ -88,7 +92,8 @@ TEST_CASE("a plugin folder that holds no plugin but has one below it is warned a
   CHECK(r.exitCode == 0);
   CHECK(contains(r.err, "warning: plugin folder " + top + " holds no plugin, but " + top + "/"));
   CHECK(contains(r.err, "did you mean --plugin-path " + top + "/"));
-  ProcessResult good = runRelact({"check", data("timer_goal.yaml"), "--plugin-path", top + "/good"});
+  ProcessResult good =
+      runRelact({"check", data("timer_goal.yaml"), "--plugin-path", top + "/good"});
   CHECK(good.exitCode == 0);
   CHECK_FALSE(contains(good.err, "holds no plugin"));
 }
@@ -117,7 +122,8 @@ TEST_CASE("the README's events line is what the events file holds") {
 }
 
 TEST_CASE("check configures the initial activities: a misspelt or mistyped parameter is invalid") {
-  TempScenario s("name: typo\nfacts: ['(Timer first){ duraton=0.5 }', '(Timer ok){ duration=1 }']\n");
+  TempScenario s(
+      "name: typo\nfacts: ['(Timer first){ duraton=0.5 }', '(Timer ok){ duration=1 }']\n");
   ProcessResult check = runRelact({"check", s.file});
   CHECK(check.exitCode == 2);
   CHECK(contains(check.err, s.file + ": an initial activity does not start: (error Timer first){ "
@@ -135,8 +141,8 @@ TEST_CASE("run makes the folders of --events and --final-state, as it does for -
   TempScenario scratch("");
   const std::string events = (scratch.dir / "new" / "events.jsonl").string();
   const std::string final = (scratch.dir / "other" / "final.txt").string();
-  ProcessResult r = runRelact({"run", data("timer_goal.yaml"), "--events", events,
-                               "--final-state", final, "--quiet"});
+  ProcessResult r = runRelact(
+      {"run", data("timer_goal.yaml"), "--events", events, "--final-state", final, "--quiet"});
   CHECK(r.exitCode == 0);
   CHECK(contains(readFile(events), "(conv Timer second)"));
   CHECK(contains(readFile(final), "(conv Timer second)"));

@@ -23,10 +23,14 @@ struct ParamSpec {
 /// "a number", "an array of numbers", "a string", "true or false".
 inline const char* paramTypeName(ParamType type) {
   switch (type) {
-    case ParamType::Number: return "a number";
-    case ParamType::Array: return "an array of numbers";
-    case ParamType::String: return "a string";
-    case ParamType::Boolean: return "true or false";
+    case ParamType::Number:
+      return "a number";
+    case ParamType::Array:
+      return "an array of numbers";
+    case ParamType::String:
+      return "a string";
+    case ParamType::Boolean:
+      return "true or false";
   }
   return "?";
 }
@@ -59,12 +63,15 @@ inline const char* paramValueKind(const ParamValue& value) {
 
 inline bool paramHasType(const ParamValue& value, ParamType type) {
   switch (type) {
-    case ParamType::Number: return std::holds_alternative<double>(value);
+    case ParamType::Number:
+      return std::holds_alternative<double>(value);
     case ParamType::Array:
       return std::holds_alternative<std::vector<double>>(value) ||
              std::holds_alternative<double>(value);
-    case ParamType::String: return std::holds_alternative<std::string>(value);
-    case ParamType::Boolean: return std::holds_alternative<bool>(value);
+    case ParamType::String:
+      return std::holds_alternative<std::string>(value);
+    case ParamType::Boolean:
+      return std::holds_alternative<bool>(value);
   }
   return false;
 }
@@ -106,8 +113,8 @@ inline std::string closestName(const std::string& word, const std::vector<std::s
 inline std::string paramCheckError(const std::string& activity, const Params& params,
                                    const std::vector<ParamSpec>& specs) {
   for (const auto& [key, value] : params.values()) {
-    const auto spec = std::find_if(specs.begin(), specs.end(),
-                                   [&](const ParamSpec& s) { return s.key == key; });
+    const auto spec =
+        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.key == key; });
     if (spec == specs.end()) {
       std::vector<std::string> keys;
       std::string known;
@@ -121,8 +128,8 @@ inline std::string paramCheckError(const std::string& activity, const Params& pa
              (specs.empty() ? " takes no parameters)" : " takes " + known + ")");
     }
     if (!paramHasType(value, spec->type))
-      return activity + ": parameter " + key + " must be " + paramTypeName(spec->type) +
-             ", got " + paramValueText(value) + " (" + paramValueKind(value) + ")";
+      return activity + ": parameter " + key + " must be " + paramTypeName(spec->type) + ", got " +
+             paramValueText(value) + " (" + paramValueKind(value) + ")";
   }
   return {};
 }

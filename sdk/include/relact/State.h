@@ -1,5 +1,6 @@
 #pragma once
-// Activity state constants (thesis Appendix A, docs/activities.md). Any other integer is a user state.
+// Activity state constants (thesis Appendix A, docs/activities.md). Any other integer is a user
+// state.
 
 namespace relact {
 

@@ -85,8 +85,8 @@ TEST_CASE("terms that is not a whole number > 0 is an error fact naming the para
 
 TEST_CASE("A misspelt or mistyped parameter is an error naming the key, the type and the value") {
   Harness h(kScenario, {@NAME_UPPER@_PLUGIN});
-  CHECK(h.startError("(@NAME@){ trems=10 }").find("unknown parameter trems=10; did you mean terms?") !=
-        std::string::npos);
+  CHECK(h.startError("(@NAME@){ trems=10 }")
+            .find("unknown parameter trems=10; did you mean terms?") != std::string::npos);
   CHECK(h.startError("(@NAME@){ terms=[10] }") ==
         "@NAME@: parameter terms must be a number, got [10] (an array)");
 }

@@ -26,8 +26,8 @@ struct HarnessOptions {
 
 class RELACT_TESTING_API Harness {
  public:
-  /// Loads the scenario text (docs/scenario.md) with the given plugin files. Throws std::runtime_error
-  /// with the kernel's message on invalid input or a refused plugin.
+  /// Loads the scenario text (docs/scenario.md) with the given plugin files. Throws
+  /// std::runtime_error with the kernel's message on invalid input or a refused plugin.
   explicit Harness(const std::string& scenarioYaml, std::vector<std::string> pluginFiles = {},
                    HarnessOptions options = {});
   ~Harness();
