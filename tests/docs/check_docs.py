@@ -15,6 +15,7 @@ LINK = re.compile(r"\]\(([^)\s]+)\)")
 # A path in backticks or a link that climbs out of where it is: ../x, ../../x.
 CLIMB = re.compile(r"(?<![\w.])((?:\.\./)+[\w.\-/]*)")
 SPEC = re.compile(r"\bSPEC\b")
+HOME = re.compile(r"(?<![\w.])/(?:home|Users)/")
 EXAMPLE = re.compile(r"<!--\s*example:\s*(\S+)\s*-->")
 # An output of a documented command: it must not land in the repository root.
 OUTPUT_FLAG = re.compile(r"--(?:events|final-state|out)\s+([^\s`]+)")
@@ -44,8 +45,8 @@ def problems(root, path):
         where = f"{rel}:{number}"
         if SPEC.search(line):
             yield f"{where}: refers to SPEC, which a clone does not have; write the contract out in docs/"
-        if "/work/" in line or "shared/" in line:
-            yield f"{where}: names a path of another machine or folder: {line.strip()}"
+        if HOME.search(line):
+            yield f"{where}: names a path on one machine: {line.strip()}"
         for match in CLIMB.finditer(line):
             target = match.group(1)
             # A path in a document is relative to the document, to the root (a command), or to
