@@ -7,6 +7,7 @@
 #include "cli/Commands.h"
 #include "cli/CommandLine.h"
 #include "cli/NewActivityCommand.h"
+#include "cli/PlanCommand.h"
 #include "cli/ShellCommand.h"
 
 namespace {
@@ -23,6 +24,9 @@ const char* kUsage =
     "                             [--plugin-path DIR]... [--out DIR] [--no-watch]\n"
     "                                                      run it and type facts (docs/shell.md)\n"
     "  relact new-activity NAME [--threaded] [--dir DIR]   a new plugin folder from the template\n"
+    "  relact plan DOMAIN.g [--solver mcts|mc|exact] [--episodes N] [--seed S]\n"
+    "                       [--budget-ms B | --rollouts R] [--trace] [--json]\n"
+    "                                                      simulate episodes (docs/planning.md)\n"
     "exit codes: 0 goal reached (or nothing left to do); 1 a fail fact or timeout;\n"
     "            2 invalid input; 130 interrupted\n";
 
@@ -36,13 +40,15 @@ int main(int argc, char** argv) {
   }
   try {
     CommandLine cl = parseCommandLine(
-        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir"},
-        {"quiet", "threaded", "no-watch"});
+        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir", "solver",
+         "episodes", "seed", "budget-ms", "rollouts"},
+        {"quiet", "threaded", "no-watch", "trace", "json"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "plugins") return pluginsCommand(cl);
     if (cl.command == "shell") return shellCommand(cl);
     if (cl.command == "new-activity") return newActivityCommand(cl);
+    if (cl.command == "plan") return planCommand(cl);
     throw UsageError("unknown command '" + cl.command + "'");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "relact: %s\n%s", e.what(), kUsage);

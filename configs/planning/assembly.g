@@ -1,0 +1,42 @@
+# Two-handed assembly in the blocks style of the original FOL_World domains: one hand holds the
+# base steady while the other fixes objA and objB onto it. Grasping takes 2 s and fails with
+# p=0.1 (the part stays on the table); fixing takes 3 s; releasing 1 s. A hand that picked up
+# the wrong part has to release it first. The benchmark in bench/planning runs on this domain.
+
+# predicates
+hand part attachable free onTable busy holding fixed grasping fixing releasing
+# constants
+handL handR base objA objB
+
+FOL_World{ hasWait=true gamma=0.95 stepCost=0.1 timeCost=1 deadEndCost=100 maxHorizon=30 }
+
+START_STATE {
+  (hand handL) (hand handR) (free handL) (free handR)
+  (part base) (part objA) (part objB) (attachable objA) (attachable objB)
+  (onTable base) (onTable objA) (onTable objB)
+}
+
+DecisionRule grasp   { H, O, { (hand H) (part O) (free H) (onTable O) (busy H)! }
+                             { (grasping H O)=2 (busy H) (free H)! (onTable O)! } }
+DecisionRule fix     { H, O, S, { (holding H O) (attachable O) (holding S base) (busy H)! (busy S)! }
+                                { (fixing H O S)=3 (busy H) (busy S) } }
+DecisionRule release { H, O, { (holding H O) (busy H)! }
+                             { (releasing H O)=1 (busy H) } }
+
+# A grasp holds with p=0.9; otherwise the part is still on the table.
+Rule { H, O, { (Terminate grasping H O) }
+             { (Terminate grasping H O)! (busy H)! (holding H O) }
+             { (Terminate grasping H O)! (busy H)! (free H) (onTable O) }
+             p=[0.9 0.1] }
+Rule { H, O, S, { (Terminate fixing H O S) }
+                { (Terminate fixing H O S)! (busy H)! (busy S)! (holding H O)! (free H) (fixed O) } }
+Rule { H, O, { (Terminate releasing H O) }
+             { (Terminate releasing H O)! (busy H)! (holding H O)! (free H) (onTable O) } }
+Rule { { (fixed objA) (fixed objB) } { (QUIT) } }
+
+REWARD {
+  tree {
+    leaf { { (fixed objA) (fixed objB) } r=100 }
+    weight=1
+  }
+}
