@@ -4,7 +4,7 @@
 # the wrong part has to release it first. The benchmark in bench/planning runs on this domain.
 
 # predicates
-hand part attachable free onTable busy holding fixed grasping fixing releasing
+hand part attachable free onTable busy holding fixed jammed grasping fixing pressing reworking releasing
 # constants
 handL handR base objA objB
 
@@ -18,8 +18,13 @@ START_STATE {
 
 DecisionRule grasp   { H, O, { (hand H) (part O) (free H) (onTable O) (busy H)! }
                              { (grasping H O)=2 (busy H) (free H)! (onTable O)! } }
-DecisionRule fix     { H, O, S, { (holding H O) (attachable O) (holding S base) (busy H)! (busy S)! }
+DecisionRule fix     { H, O, S, { (holding H O) (attachable O) (jammed O)! (holding S base) (busy H)! (busy S)! }
                                 { (fixing H O S)=3 (busy H) (busy S) } }
+# Press-fitting is quicker (1 s) but jams the part with p=0.3; a jammed part needs 12 s rework.
+DecisionRule press   { H, O, S, { (holding H O) (attachable O) (jammed O)! (holding S base) (busy H)! (busy S)! }
+                                { (pressing H O S)=1 (busy H) (busy S) } }
+DecisionRule rework  { H, O, S, { (jammed O) (holding H O) (holding S base) (busy H)! (busy S)! }
+                                { (reworking H O S)=12 (busy H) (busy S) } }
 DecisionRule release { H, O, { (holding H O) (busy H)! }
                              { (releasing H O)=1 (busy H) } }
 
@@ -30,6 +35,12 @@ Rule { H, O, { (Terminate grasping H O) }
              p=[0.9 0.1] }
 Rule { H, O, S, { (Terminate fixing H O S) }
                 { (Terminate fixing H O S)! (busy H)! (busy S)! (holding H O)! (free H) (fixed O) } }
+Rule { H, O, S, { (Terminate pressing H O S) }
+                { (Terminate pressing H O S)! (busy H)! (busy S)! (holding H O)! (free H) (fixed O) }
+                { (Terminate pressing H O S)! (busy H)! (busy S)! (jammed O) }
+                p=[0.7 0.3] }
+Rule { H, O, S, { (Terminate reworking H O S) }
+                { (Terminate reworking H O S)! (busy H)! (busy S)! (jammed O)! (holding H O)! (free H) (fixed O) } }
 Rule { H, O, { (Terminate releasing H O) }
              { (Terminate releasing H O)! (busy H)! (holding H O)! (free H) (onTable O) } }
 Rule { { (fixed objA) (fixed objB) } { (QUIT) } }

@@ -317,6 +317,7 @@ class DomainReader {
 
   RewardLeaf readLeaf() {
     RewardLeaf leaf;
+    parser_.skipSpace();
     int line = parser_.line(), column = parser_.column();
     parser_.expect('{', "after 'leaf'");
     leaf.variables = readVariables();
@@ -390,7 +391,12 @@ class DomainReader {
 }  // namespace
 
 Domain parseDomain(std::string_view text, const std::string& fileName) {
-  return DomainReader(text, fileName).read();
+  // The original separates items with ';' as with ','; the fact reader takes ';' for part of a
+  // symbol, so it becomes a space (same length: columns stay right). Domains carry no strings.
+  std::string separated(text);
+  for (char& c : separated)
+    if (c == ';') c = ' ';
+  return DomainReader(separated, fileName).read();
 }
 
 Domain loadDomain(const std::string& path) {
