@@ -4,6 +4,7 @@ add_library(relact_kernel STATIC
   Kernel.cpp
   Logger.cpp
   PluginLibrary.cpp
+  PlannerActivity.cpp
   PluginLoader.cpp
   PluginReloader.cpp
   KernelReload.cpp
@@ -13,5 +14,5 @@ add_library(relact_kernel STATIC
 add_library(relact::kernel ALIAS relact_kernel)
 target_include_directories(relact_kernel PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
 target_link_libraries(relact_kernel PUBLIC
-  relact::sdk relact_common relact::relational relact::world yaml-cpp
+  relact::sdk relact_common relact::relational relact::planning relact::world yaml-cpp
   Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})

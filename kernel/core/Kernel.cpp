@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/InputError.h"
+#include "core/PlannerActivity.h"
 #include "core/WallClock.h"
 #include "relational/FactParser.h"
 #include "world/SimWorld.h"
@@ -95,6 +96,7 @@ void Kernel::load(const Scenario& scenario) {
   }
   folders.insert(folders.end(), options_.pluginFolders.begin(), options_.pluginFolders.end());
   folders.insert(folders.end(), scenario_.pluginPaths.begin(), scenario_.pluginPaths.end());
+  loader_.addBuiltin(plannerActivityFactory());  // before the folders: a plugin cannot take it
   refusals_ = loader_.loadFolders(folders);
   for (const std::string& file : options_.pluginFiles) {
     try {
@@ -119,6 +121,11 @@ void Kernel::load(const Scenario& scenario) {
   eventArmedAt_.assign(scenario_.events.size(), -1.0);
   for (const Fact& f : scenario_.rules.facts()) state_.apply(f);  // facts in rule files
   for (const Fact& f : scenario_.facts) state_.apply(f);
+  for (const auto& [action, activity] : scenario_.planningActions) {  // read by the Planner
+    Fact f{{"planning_action", action}, {}, std::nullopt, false};
+    f.params.set("activity", activity);
+    state_.apply(f);
+  }
   settle();
 }
 

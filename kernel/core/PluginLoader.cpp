@@ -42,6 +42,11 @@ void PluginLoader::loadFile(const std::string& file) {
   replace(file, prepare(file));
 }
 
+void PluginLoader::addBuiltin(const ActivityFactory* factory) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  types_[factory->typeName] = ActivityType{factory->typeName, "built-in", factory, nullptr};
+}
+
 std::shared_ptr<PluginLibrary> PluginLoader::prepare(const std::string& file) const {
   return std::make_shared<PluginLibrary>(file, cacheDir_);
 }

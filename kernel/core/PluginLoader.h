@@ -28,6 +28,8 @@ class PluginLoader {
   /// Loads one file; throws PluginError on refusal (not a plugin, no factory, ABI, duplicate),
   /// changing nothing. A new build of a loaded file goes through prepare() and replace().
   void loadFile(const std::string& file);
+  /// Registers an activity type the kernel itself provides (the Planner); file "built-in".
+  void addBuiltin(const ActivityFactory* factory);
   /// Loads a build without registering it (any thread): the first half of a hot reload.
   std::shared_ptr<PluginLibrary> prepare(const std::string& file) const;
   /// Replaces the types of `file` by those of a prepared build; returns the new type names.

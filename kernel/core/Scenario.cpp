@@ -23,7 +23,7 @@ class ScenarioReader {
     if (root.IsNull()) yaml_.fail(root, "the scenario is empty");
     yaml_.checkKeys(root, "the scenario",
                     {"name", "world", "kernel", "plugins", "facts", "rules_files", "rules",
-                     "events", "goal", "fail"});
+                     "events", "goal", "fail", "planning"});
     if (root["name"]) s.name = yaml_.string(root["name"], "name");
     if (root["world"]) s.world = root["world"];
     if (root["kernel"]) s.kernel = readKernel(root["kernel"]);
@@ -36,6 +36,7 @@ class ScenarioReader {
     if (root["events"]) s.events = readEvents(root["events"]);
     if (root["goal"]) s.goal = fact(root["goal"], "goal");
     if (root["fail"]) s.fail = readFacts(root["fail"], "fail");
+    if (root["planning"]) s.planningActions = readPlanning(root["planning"]);
     return s;
   }
 
@@ -43,6 +44,20 @@ class ScenarioReader {
   static std::string resolve(const std::string& dir, const std::string& path) {
     fs::path p(path);
     return p.is_absolute() ? p.string() : (fs::path(dir) / p).lexically_normal().string();
+  }
+
+  std::map<std::string, std::string> readPlanning(const YAML::Node& node) {
+    yaml_.checkKeys(node, "planning", {"actions"});
+    std::map<std::string, std::string> actions;
+    if (!node["actions"]) return actions;
+    yaml_.expectMap(node["actions"], "planning.actions");
+    for (const auto& entry : node["actions"]) {
+      std::string action = yaml_.string(entry.first, "planning.actions key");
+      std::string what = "planning.actions." + action;
+      fact(entry.second, what);  // a template must read as a fact ($1 is a symbol)
+      actions[action] = yaml_.string(entry.second, what);
+    }
+    return actions;
   }
 
   KernelSettings readKernel(const YAML::Node& node) {

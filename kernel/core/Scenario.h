@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,6 +49,8 @@ struct Scenario {
   std::vector<ScriptedEvent> events;
   std::optional<Fact> goal;
   std::vector<Fact> fail;
+  /// planning.actions: go-fact predicate -> activity fact template ($1 the first argument).
+  std::map<std::string, std::string> planningActions;
 };
 
 /// Reads and validates a scenario file. Throws InputError naming the file, line and column.

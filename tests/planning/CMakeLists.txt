@@ -4,12 +4,13 @@ add_executable(planning_tests
   RapSimulatorTest.cpp
   SolverTest.cpp
   CamSchemeTest.cpp
-  PlanCommandTest.cpp)
+  PlanCommandTest.cpp
+  PlannerActivityTest.cpp)
 target_link_libraries(planning_tests PRIVATE relact::planning doctest::doctest)
 target_compile_definitions(planning_tests PRIVATE
   RELACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RELACT_BINARY="$<TARGET_FILE:relact>")
-add_dependencies(planning_tests relact)
-foreach(suite reader simulator solvers cam command)
+add_dependencies(planning_tests relact Control)
+foreach(suite reader simulator solvers cam command planner)
   add_test(NAME planning.${suite} COMMAND planning_tests --test-suite=planning.${suite})
 endforeach()

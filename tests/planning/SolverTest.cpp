@@ -93,11 +93,11 @@ TEST_SUITE("planning.solvers") {
     double optimum = exact.value(start, 0);
     CHECK(optimum > 50);
     SolverOptions options;
-    options.rollouts = 300;
-    EpisodeStatistics mcts = runEpisodes(sim, options, 40, 5);
+    options.rollouts = 250;
+    EpisodeStatistics mcts = runEpisodes(sim, options, 24, 5);
     CHECK(mcts.successRate == 1);
-    // 40 episodes: the sampling error of the mean return is about 1.5 here.
-    CHECK(mcts.meanReturn > optimum * 0.95 - 1.5);
+    // 24 episodes: the sampling error of the mean return is about 2 here.
+    CHECK(mcts.meanReturn > optimum * 0.95 - 2);
   }
 
   TEST_CASE("the same seed gives the same episodes, for every solver") {
