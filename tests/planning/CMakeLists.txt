@@ -5,7 +5,8 @@ add_executable(planning_tests
   SolverTest.cpp
   CamSchemeTest.cpp
   PlanCommandTest.cpp
-  PlannerActivityTest.cpp)
+  PlannerActivityTest.cpp
+  DocExampleTest.cpp)
 target_link_libraries(planning_tests PRIVATE relact::planning doctest::doctest)
 target_compile_definitions(planning_tests PRIVATE
   RELACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
