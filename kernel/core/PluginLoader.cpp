@@ -95,7 +95,8 @@ std::vector<ActivityType> PluginLoader::types() const {
 std::map<std::string, std::vector<std::string>> PluginLoader::files() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::map<std::string, std::vector<std::string>> out;
-  for (const auto& [name, type] : types_) out[type.file].push_back(name);
+  for (const auto& [name, type] : types_)
+    if (type.library) out[type.file].push_back(name);  // built-in types come from no file
   return out;
 }
 

@@ -43,7 +43,7 @@ class PluginLoader {
   std::vector<std::string> typesOf(const std::string& file) const;
   /// A copy of the registry; safe from any thread.
   std::vector<ActivityType> types() const;
-  /// Files loaded, with the types each provides.
+  /// Files loaded, with the types each provides (not the built-in types).
   std::map<std::string, std::vector<std::string>> files() const;
   const std::string& cacheDir() const { return cacheDir_; }
 

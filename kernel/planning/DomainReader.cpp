@@ -93,6 +93,8 @@ class DomainReader {
     }
     literal.negated = fact.negated;
     literal.value = fact.value;
+    if (fact.value && !std::isfinite(*fact.value))
+      parser_.failAt(at, "the value of a fact must be a finite number");
     if (use == Use::StartFact && fact.negated)
       parser_.failAt(at, "a start fact cannot be negated");
     if (!fact.params.empty()) {

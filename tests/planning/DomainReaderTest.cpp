@@ -81,6 +81,7 @@ TEST_SUITE("planning.reader") {
         {"a\n(a)\n", 2, 1, "a fact outside START_STATE"},
         {"a\nREWARD { tree { leaf { { (a) } } } }\n", 2, 22, "a leaf needs r=NUMBER"},
         {"a\nRule { { (a)=x } { } }\n", 2, 14, "expected a number"},
+        {"a\nSTART_STATE { (a)=inf }\n", 2, 15, "must be a finite number"},
     };
     for (const Case& c : cases) {
       CAPTURE(c.text);
