@@ -51,6 +51,27 @@ int main(int argc, char** argv) {
     double exactMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("domain: %s, %d episodes per row, seed 1\n", file.c_str(), episodes);
+    // The simulator alone: random rollouts from the start, steps per second.
+    Random random(9);
+    long steps = 0;
+    auto r0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 20000; ++i) {
+      RandomChance chance(random);
+      PlanningState s = start;
+      std::vector<Decision> ds, next;
+      sim.decisions(s, ds);
+      for (int taken = 0; !ds.empty(); ++taken, ++steps) {
+        StepResult r = sim.step(s, ds[random.below(static_cast<std::uint32_t>(ds.size()))],
+                                chance, taken, next);
+        if (r.terminal) break;
+        ds.swap(next);
+      }
+    }
+    double rolloutSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    std::printf("simulator: %ld random steps in %.2f s: %.2f M steps/s (%.2f us per step, with "
+                "its decisions)\n",
+                steps, rolloutSeconds, steps / rolloutSeconds * 1e-6, rolloutSeconds / steps * 1e6);
     std::printf("exact optimum %.4f: %zu (state, decisions taken) pairs in %.1f ms\n\n", optimum,
                 exact.statesEvaluated(), exactMs);
     std::printf("| solver | budget | success | mean duration s | mean return | gap to optimum |"

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "common/InputError.h"
+#include "planning/RapSimulator.h"
 #include "relational/FactParser.h"
 
 namespace relact::internal {
@@ -164,6 +165,9 @@ class DomainReader {
       if (declared_.count(domain_.symbols->intern(name)))
         parser_.failAt(at, "variable '" + name + "' has the name of a declared symbol");
       variables.push_back(name);
+      if (variables.size() > RapSimulator::kMaxVariables)
+        parser_.failAt(at, "more than " + std::to_string(RapSimulator::kMaxVariables) +
+                               " variables in one rule");
     }
     return variables;
   }

@@ -94,15 +94,14 @@ bool RapSimulator::valueMatches(const Literal& literal, const StateEntry& entry)
 }
 
 bool RapSimulator::unify(const Literal& literal, AtomId atom, Binding& binding,
-                         const std::vector<bool>* injectiveOver,
-                         std::vector<std::uint32_t>& newlyBound) const {
+                         const std::vector<bool>* injectiveOver, BoundList& newlyBound) const {
   std::uint32_t arity = atoms_.arity(atom);
   if (arity != literal.terms.size()) return false;
   const SymbolId* ids = atoms_.ids(atom);
-  std::size_t mark = newlyBound.size();
+  std::uint32_t mark = newlyBound.size;
   auto undo = [&] {
-    for (std::size_t i = mark; i < newlyBound.size(); ++i) binding[newlyBound[i]] = kNoSymbol;
-    newlyBound.resize(mark);
+    for (std::uint32_t i = mark; i < newlyBound.size; ++i) binding[newlyBound.items[i]] = kNoSymbol;
+    newlyBound.size = mark;
     return false;
   };
   for (std::uint32_t i = 0; i < arity; ++i) {
@@ -121,7 +120,7 @@ bool RapSimulator::unify(const Literal& literal, AtomId atom, Binding& binding,
         if (binding[v] == ids[i] && !(*injectiveOver)[v]) return undo();
     }
     binding[t.id] = ids[i];
-    newlyBound.push_back(t.id);
+    newlyBound.push(t.id);
   }
   return true;
 }
@@ -134,7 +133,7 @@ AtomId RapSimulator::ground(const Literal& literal, const Binding& binding) {
 
 bool RapSimulator::negativesHold(const PlanningState& state, const CompiledConditions& c,
                                  Binding& binding) {
-  std::vector<std::uint32_t> newlyBound;
+  BoundList newlyBound;
   for (const Literal* literal : c.negative) {
     bool ground = std::all_of(literal->terms.begin(), literal->terms.end(), [&](const Term& t) {
       return !t.variable || binding[t.id] != kNoSymbol;
@@ -146,10 +145,10 @@ bool RapSimulator::negativesHold(const PlanningState& state, const CompiledCondi
     }
     // Existential variables: "no fact matches for any value of them".
     for (const StateEntry& entry : state.entries) {
-      newlyBound.clear();
+      newlyBound.size = 0;
       bool match = unify(*literal, entry.atom, binding, nullptr, newlyBound) &&
                    valueMatches(*literal, entry);
-      for (std::uint32_t v : newlyBound) binding[v] = kNoSymbol;
+      for (std::uint32_t i = 0; i < newlyBound.size; ++i) binding[newlyBound.items[i]] = kNoSymbol;
       if (match) return false;
     }
   }
@@ -169,13 +168,13 @@ bool RapSimulator::matchFrom(const PlanningState& state, const CompiledCondition
     if (!entry || !valueMatches(literal, *entry)) return true;
     return matchFrom(state, c, depth + 1, binding, visit);
   }
-  std::vector<std::uint32_t> newlyBound;
+  BoundList newlyBound;
   for (std::size_t i = 0; i < state.entries.size(); ++i) {
     const StateEntry& entry = state.entries[i];
-    newlyBound.clear();
+    newlyBound.size = 0;
     if (!unify(literal, entry.atom, binding, &c.existential, newlyBound)) continue;
     bool more = !valueMatches(literal, entry) || matchFrom(state, c, depth + 1, binding, visit);
-    for (std::uint32_t v : newlyBound) binding[v] = kNoSymbol;
+    for (std::uint32_t k = 0; k < newlyBound.size; ++k) binding[newlyBound.items[k]] = kNoSymbol;
     if (!more) return false;
   }
   return true;

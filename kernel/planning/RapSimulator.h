@@ -67,6 +67,8 @@ struct StepResult {
 
 class RapSimulator {
  public:
+  /// Variables of one rule, at most (the reader enforces it).
+  static constexpr std::uint32_t kMaxVariables = 32;
   explicit RapSimulator(std::shared_ptr<const Domain> domain);
 
   const Domain& domain() const { return *domain_; }
@@ -106,6 +108,12 @@ class RapSimulator {
     std::vector<bool> existential;  // only in negated conditions
   };
   using Binding = std::vector<SymbolId>;
+  /// The variables one unification bound, to undo it; no heap (a rule has <= kMaxVariables).
+  struct BoundList {
+    std::uint32_t size = 0;
+    std::uint32_t items[kMaxVariables];
+    void push(std::uint32_t v) { items[size++] = v; }
+  };
 
   CompiledConditions compile(const std::vector<Literal>& conditions, std::size_t variables) const;
   template <class Visit>
@@ -114,7 +122,7 @@ class RapSimulator {
   bool matchFrom(const PlanningState& state, const CompiledConditions& c, std::size_t depth,
                  Binding& binding, Visit& visit);
   bool unify(const Literal& literal, AtomId atom, Binding& binding,
-             const std::vector<bool>* injectiveOver, std::vector<std::uint32_t>& newlyBound) const;
+             const std::vector<bool>* injectiveOver, BoundList& newlyBound) const;
   bool negativesHold(const PlanningState& state, const CompiledConditions& c, Binding& binding);
   bool holds(const PlanningState& state, const CompiledConditions& c, Binding& binding);
   bool valueMatches(const Literal& literal, const StateEntry& entry) const;
