@@ -29,21 +29,21 @@ DecisionRule release { H, O, { (holding H O) (busy H)! }
                              { (releasing H O)=1 (busy H) } }
 
 # A grasp holds with p=0.9; otherwise the part is still on the table.
-Rule { H, O, { (Terminate grasping H O) }
+Rule graspEnds { H, O, { (Terminate grasping H O) }
              { (Terminate grasping H O)! (busy H)! (holding H O) }
              { (Terminate grasping H O)! (busy H)! (free H) (onTable O) }
              p=[0.9 0.1] }
-Rule { H, O, S, { (Terminate fixing H O S) }
+Rule fixEnds { H, O, S, { (Terminate fixing H O S) }
                 { (Terminate fixing H O S)! (busy H)! (busy S)! (holding H O)! (free H) (fixed O) } }
-Rule { H, O, S, { (Terminate pressing H O S) }
+Rule pressEnds { H, O, S, { (Terminate pressing H O S) }
                 { (Terminate pressing H O S)! (busy H)! (busy S)! (holding H O)! (free H) (fixed O) }
                 { (Terminate pressing H O S)! (busy H)! (busy S)! (jammed O) }
                 p=[0.7 0.3] }
-Rule { H, O, S, { (Terminate reworking H O S) }
+Rule reworkEnds { H, O, S, { (Terminate reworking H O S) }
                 { (Terminate reworking H O S)! (busy H)! (busy S)! (jammed O)! (holding H O)! (free H) (fixed O) } }
-Rule { H, O, { (Terminate releasing H O) }
+Rule releaseEnds { H, O, { (Terminate releasing H O) }
              { (Terminate releasing H O)! (busy H)! (holding H O)! (free H) (onTable O) } }
-Rule { { (fixed objA) (fixed objB) } { (QUIT) } }
+Rule assembled { { (fixed objA) (fixed objB) } { (QUIT) } }
 
 REWARD {
   tree {
