@@ -1,9 +1,9 @@
 # kernel/common: errors shared by every part; relational: facts and rules; world: Simbody;
-# core: scheduler, loader, scenario; cli: the relact command.
+# share: the Cyclone DDS fact bridge; core: scheduler, loader, scenario; cli: the relact command.
 add_library(relact_common INTERFACE)
 target_include_directories(relact_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-foreach(part relational world core cli)
+foreach(part relational world share core cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -12,6 +12,7 @@
 #include "common/InputError.h"
 #include "core/WallClock.h"
 #include "relational/FactParser.h"
+#include "share/FactBridge.h"
 #include "world/SimWorld.h"
 #include "world/WorldSpec.h"
 
@@ -143,6 +144,7 @@ void Kernel::tick() {
   advanceClock();
   advanceWorld();
   fireScriptedEvents();
+  exchangeSharedFacts();
   settle();  // facts added since the last tick start their activities before the step
   stepActivities();
   settle();
@@ -260,6 +262,7 @@ void Kernel::publish(const StateChange& change) {
   // not build a Fact for each of them.
   FactEvent event{time_.load(), change.op, change.fact.text()};
   for (const FactListener& listener : listeners_) listener(event);
+  if (share_) shareChange(change);
   if (change.op != ChangeOp::Add) return;
   if (scenario_.goal && matches(change.fact, *scenario_.goal)) goalSeen_ = true;
   if (failSeen_.empty())
@@ -390,6 +393,7 @@ void Kernel::shutdown() {
     }
   }
   zombies_.clear();
+  stopSharing();
 }
 
 }  // namespace relact::internal

@@ -20,6 +20,7 @@
 namespace relact::internal {
 
 class SimWorld;
+class FactBridge;
 
 struct KernelOptions {
   /// Extra plugin folders, loaded after the bundled folder (their types come on top).
@@ -78,6 +79,9 @@ class Kernel {
   bool isTrue(const std::string& text) const;
   std::vector<std::string> query(const std::string& pattern) const;
   std::vector<std::string> facts() const { return state_.sortedFacts(); }
+  /// The share name of the kernel a fact came from (docs/sharing.md), "" for a fact of this
+  /// kernel. Safe from any thread.
+  std::string factOrigin(const std::string& fact) const;
 
   /// One scheduler tick: time advances, the world steps, activities step, facts settle.
   void tick();
@@ -143,6 +147,12 @@ class Kernel {
   /// `pattern` with `_` and ?variables, as the goal and fail facts are given.
   bool matches(const ChangedFact& fact, const Fact& pattern) const;
   KernelServices services();
+  /// Joins the scenario's share domain at the first tick (so `relact check` never does) and
+  /// applies what other kernels shared since the last tick.
+  void exchangeSharedFacts();
+  void startSharing();
+  void shareChange(const StateChange& change);
+  void stopSharing();
 
   KernelOptions options_;
   Scenario scenario_;
@@ -179,6 +189,9 @@ class Kernel {
   bool changedThisTick_ = false;
   bool chainErrorReported_ = false;
   bool worldFailed_ = false;
+  std::unique_ptr<FactBridge> share_;
+  bool sharingStarted_ = false;
+  mutable std::mutex shareMutex_;  ///< guards share_ for factOrigin from other threads
 };
 
 const char* toString(RunOutcome outcome);

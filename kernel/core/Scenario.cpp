@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/ShareSection.h"
 #include "core/YamlReader.h"
 #include "relational/FactParser.h"
 #include "relational/RuleParser.h"
@@ -23,7 +24,7 @@ class ScenarioReader {
     if (root.IsNull()) yaml_.fail(root, "the scenario is empty");
     yaml_.checkKeys(root, "the scenario",
                     {"name", "world", "kernel", "plugins", "facts", "rules_files", "rules",
-                     "events", "goal", "fail"});
+                     "events", "goal", "fail", "share"});
     if (root["name"]) s.name = yaml_.string(root["name"], "name");
     if (root["world"]) s.world = root["world"];
     if (root["kernel"]) s.kernel = readKernel(root["kernel"]);
@@ -36,6 +37,7 @@ class ScenarioReader {
     if (root["events"]) s.events = readEvents(root["events"]);
     if (root["goal"]) s.goal = fact(root["goal"], "goal");
     if (root["fail"]) s.fail = readFacts(root["fail"], "fail");
+    if (root["share"]) s.share = readShareSection(yaml_, root["share"], s.name);
     return s;
   }
 

@@ -9,6 +9,7 @@
 
 #include "relational/Fact.h"
 #include "relational/RuleSet.h"
+#include "share/ShareSettings.h"
 
 namespace relact::internal {
 
@@ -48,6 +49,7 @@ struct Scenario {
   std::vector<ScriptedEvent> events;
   std::optional<Fact> goal;
   std::vector<Fact> fail;
+  std::optional<ShareSettings> share;  ///< facts shared with other kernels (docs/sharing.md)
 };
 
 /// Reads and validates a scenario file. Throws InputError naming the file, line and column.

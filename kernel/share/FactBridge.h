@@ -1,0 +1,79 @@
+#pragma once
+// The bridge between a kernel's relational state and a DDS topic of facts (docs/sharing.md).
+// Local facts that match `publish` are written as instances keyed by (origin, tuple); facts of
+// other kernels that match `subscribe` are handed to the kernel, which applies them at its tick
+// boundary. Everything but originOf() runs on the kernel thread.
+#include <dds/dds.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "relational/Fact.h"
+#include "share/FactFilter.h"
+#include "share/ShareSettings.h"
+
+namespace relact::internal {
+
+class CycloneDomain;
+struct FactSample;
+
+class FactBridge {
+ public:
+  using Report = std::function<void(const std::string& message)>;
+  /// Joins the domain. Throws std::runtime_error when Cyclone refuses (bad CYCLONEDDS_URI, a
+  /// domain id out of range). `warn` receives problems found later (a second kernel of the
+  /// same name, a fact that does not parse).
+  FactBridge(ShareSettings settings, Report warn);
+  ~FactBridge();
+  FactBridge(const FactBridge&) = delete;
+  FactBridge& operator=(const FactBridge&) = delete;
+
+  /// A change of the local state: written when it matches `publish` and the fact is this
+  /// kernel's own (a fact another kernel shared is never sent back).
+  void localAdd(const Fact& fact);
+  void localRemove(const Fact& fact);
+  /// What arrived since the last call, as facts to apply (removals negated), in arrival order.
+  std::vector<Fact> receive();
+  /// The name of the kernel a shared fact came from, "" for a fact of this kernel. Any thread.
+  std::string originOf(const std::string& tuple) const;
+  const ShareSettings& settings() const { return settings_; }
+
+ private:
+  struct Instance {
+    std::string origin;
+    std::string tuple;
+  };
+  /// Who holds a shared tuple and with which text, in order of arrival.
+  struct Holders {
+    std::vector<std::pair<std::string, std::string>> byOrigin;  // origin, text
+  };
+
+  void createEntities();
+  dds_qos_t* sharedQos() const;
+  void arrived(const FactSample& sample, const dds_sample_info_t& info, std::vector<Fact>& out);
+  void gone(dds_instance_handle_t instance, std::vector<Fact>& out);
+  void parseInto(const std::string& text, std::vector<Fact>& out);
+
+  ShareSettings settings_;
+  Report warn_;
+  FactFilter publish_;
+  FactFilter subscribe_;
+  std::shared_ptr<CycloneDomain> domain_;
+  dds_entity_t participant_ = 0;
+  dds_entity_t topic_ = 0;
+  dds_entity_t writer_ = 0;
+  dds_entity_t reader_ = 0;
+  std::set<std::string> written_;  ///< tuples this kernel has written and not removed
+  std::map<dds_instance_handle_t, Instance> instances_;
+  std::map<std::string, Holders> held_;  ///< tuple → the kernels that share it
+  bool nameClashReported_ = false;
+  mutable std::mutex originMutex_;
+  std::map<std::string, std::string> origins_;  ///< tuple → origin, for originOf
+};
+
+}  // namespace relact::internal

@@ -1,0 +1,12 @@
+#pragma once
+// Cyclone DDS on the loopback interface only, for tests: unicast discovery to 127.0.0.1, no
+// multicast, and a partition of its own per test process so that parallel tests never meet.
+#include <string>
+
+namespace relact::test {
+
+/// Writes the configuration file and sets CYCLONEDDS_URI and RELACT_SHARE_PARTITION for this
+/// process and the children it starts. Idempotent; returns the partition.
+const std::string& useLoopbackCyclone();
+
+}  // namespace relact::test
