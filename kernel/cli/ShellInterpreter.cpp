@@ -134,7 +134,14 @@ void ShellInterpreter::query(const std::string& pattern) {
 void ShellInterpreter::printState() {
   const std::vector<std::string> facts = kernel_.facts();
   if (facts.empty()) std::fputs("(no facts)\n", out_);
-  for (const std::string& f : facts) std::fprintf(out_, "%s\n", f.c_str());
+  for (const std::string& f : facts) {
+    // A fact another kernel shared (docs/sharing.md) names its origin.
+    std::string origin = kernel_.factOrigin(f);
+    if (origin.empty())
+      std::fprintf(out_, "%s\n", f.c_str());
+    else
+      std::fprintf(out_, "%s    # from %s\n", f.c_str(), origin.c_str());
+  }
 }
 
 void ShellInterpreter::printPlugins() {

@@ -135,10 +135,10 @@ std::vector<Fact> FactBridge::receive() {
     if (n <= 0) break;
     for (dds_return_t i = 0; i < n; ++i) {
       const dds_sample_info_t& info = infos[i];
-      if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
-        arrived(*static_cast<const FactSample*>(samples[i]), info, out);
-      else if (info.instance_state != DDS_IST_ALIVE)
-        gone(info.instance_handle, out);
+      // A fact that came and went before this tick is applied and removed: rules and goals
+      // still see it (the instance state is the instance's now, not the sample's).
+      if (info.valid_data) arrived(*static_cast<const FactSample*>(samples[i]), info, out);
+      if (info.instance_state != DDS_IST_ALIVE) gone(info.instance_handle, out);
     }
     dds_return_loan(reader_, samples, n);
     if (n < kTakeBatch) break;

@@ -1,5 +1,18 @@
-# Fact sharing over Cyclone DDS (docs/sharing.md), on the loopback interface only.
+# Fact sharing over Cyclone DDS (docs/sharing.md), on the loopback interface only: kernels in one
+# process (share), and `relact run` processes (share_processes).
 add_executable(share_tests main.cpp ShareTests.cpp LoopbackCyclone.cpp)
 target_link_libraries(share_tests PRIVATE relact::kernel doctest::doctest)
 add_test(NAME share COMMAND share_tests)
 set_tests_properties(share PROPERTIES TIMEOUT 120)
+
+add_executable(share_process_tests main.cpp TwoKernelTests.cpp LoopbackCyclone.cpp
+  ${PROJECT_SOURCE_DIR}/tests/kernel/Subprocess.cpp)
+target_include_directories(share_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)
+target_link_libraries(share_process_tests PRIVATE doctest::doctest)
+target_compile_definitions(share_process_tests PRIVATE
+  RELACT_BINARY="$<TARGET_FILE:relact>"
+  SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(share_process_tests relact ObjectDetector Control)
+add_test(NAME share_processes COMMAND share_process_tests)
+set_tests_properties(share_processes PROPERTIES TIMEOUT 120)
