@@ -43,7 +43,7 @@ if(RELACT_BUILD_TESTS)
     "PYTHONPATH=${RELACT_PYTHON_DIR}"
     "RELACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "PYTHONDONTWRITEBYTECODE=1")
-  foreach(suite session strategies interrupt docs)
+  foreach(suite session strategies interrupt docs share)
     add_test(NAME python_${suite}
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/test_${suite}.py)
     set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${python_test_env}")

@@ -71,6 +71,11 @@ class Session:
         """Every fact, sorted, as text."""
         return self._kernel.facts()
 
+    def origin(self, text):
+        """The share name of the kernel that shared this fact (docs/sharing.md); None when the
+        fact is this session's own or does not hold."""
+        return self._kernel.origin(text) or None
+
     def activityState(self, activity):
         """The activity's state fact now, e.g. '(conv KOMO)'; None when it does not run."""
         return self._kernel.activity_state(activity)

@@ -189,6 +189,11 @@ std::vector<std::string> ScriptSession::facts() const {
   return kernel_.facts();
 }
 
+std::string ScriptSession::origin(const std::string& fact) const {
+  requireOpenLocked();
+  return kernel_.factOrigin(fact);
+}
+
 void ScriptSession::requireOpenLocked() const {
   std::lock_guard<std::mutex> lock(mutex_);
   requireOpen();

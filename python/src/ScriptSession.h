@@ -63,6 +63,8 @@ class ScriptSession {
   bool isTrue(const std::string& text) const;
   std::vector<std::string> query(const std::string& pattern) const;
   std::vector<std::string> facts() const;
+  /// The share name of the kernel a shared fact came from (docs/sharing.md), "" for this one's.
+  std::string origin(const std::string& fact) const;
   std::vector<std::string> scenarioFacts() const;
   std::vector<SessionEvent> events() const;
   double time() const;

@@ -181,6 +181,7 @@ PYBIND11_MODULE(_relact, m) {
       .def("is_true", &ScriptSession::isTrue, py::arg("text"))
       .def("query", &ScriptSession::query, py::arg("pattern"))
       .def("facts", &ScriptSession::facts)
+      .def("origin", &ScriptSession::origin, py::arg("fact"))
       .def("scenario_facts", &ScriptSession::scenarioFacts)
       .def("events",
            [](const ScriptSession& s) {
