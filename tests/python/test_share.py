@@ -16,16 +16,15 @@ PERCEPTION = os.path.join(CONFIGS, "sharing", "perception.yaml")
 
 
 def use_loopback_cyclone():
-    """Unicast discovery on 127.0.0.1, no multicast, a partition of this process's own."""
+    """docs/sharing.md's loopback configuration (unicast to 127.0.0.1, no multicast), and a
+    partition of this process's own."""
+    with open(os.path.join(harness.SOURCE, "docs", "sharing.md")) as f:
+        docs = f.read()
+    start = docs.index("```xml\n", docs.index("<!-- loopback configuration")) + len("```xml\n")
     folder = tempfile.mkdtemp(prefix="relact-python-share-")
     config = os.path.join(folder, "cyclonedds.xml")
     with open(config, "w") as f:
-        f.write('<CycloneDDS><Domain Id="any"><General>'
-                '<Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces>'
-                '<AllowMulticast>false</AllowMulticast></General>'
-                '<Discovery><ParticipantIndex>auto</ParticipantIndex>'
-                '<MaxAutoParticipantIndex>30</MaxAutoParticipantIndex>'
-                '<Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>\n')
+        f.write(docs[start:docs.index("```", start)])
     os.environ["CYCLONEDDS_URI"] = "file://" + config
     os.environ["RELACT_SHARE_PARTITION"] = f"relact-python-{os.getpid()}-{time.time_ns()}"
 

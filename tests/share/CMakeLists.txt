@@ -2,6 +2,8 @@
 # process (share), and `relact run` processes (share_processes).
 add_executable(share_tests main.cpp ShareTests.cpp LoopbackCyclone.cpp)
 target_link_libraries(share_tests PRIVATE relact::kernel doctest::doctest)
+target_compile_definitions(share_tests PRIVATE
+  DOCS_SHARING_MD="${PROJECT_SOURCE_DIR}/docs/sharing.md")
 add_test(NAME share COMMAND share_tests)
 set_tests_properties(share PROPERTIES TIMEOUT 120)
 
@@ -12,7 +14,8 @@ target_link_libraries(share_process_tests PRIVATE doctest::doctest)
 target_compile_definitions(share_process_tests PRIVATE
   RELACT_BINARY="$<TARGET_FILE:relact>"
   SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DOCS_SHARING_MD="${PROJECT_SOURCE_DIR}/docs/sharing.md")
 add_dependencies(share_process_tests relact ObjectDetector Control)
 add_test(NAME share_processes COMMAND share_process_tests)
 set_tests_properties(share_processes PROPERTIES TIMEOUT 120)

@@ -5,6 +5,9 @@
 
 namespace relact::test {
 
+/// The loopback configuration of docs/sharing.md (its xml block after the loopback mark).
+std::string loopbackConfiguration();
+
 /// Writes the configuration file and sets CYCLONEDDS_URI and RELACT_SHARE_PARTITION for this
 /// process and the children it starts. Idempotent; returns the partition.
 const std::string& useLoopbackCyclone();

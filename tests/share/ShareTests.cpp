@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -136,4 +137,60 @@ TEST_CASE("share section errors name the file and the line") {
                        doctest::Contains("domian"), relact::internal::InputError);
   CHECK_THROWS_WITH_AS(loadScenario(bad("{ publish: [\"(pose _)!\"] }")),
                        doctest::Contains("cannot end in '!'"), relact::internal::InputError);
+}
+
+TEST_CASE("a fact two kernels share holds while either does, with the newest parameters") {
+  const char* second = R"yaml(name: second
+kernel: { clock: lockstep, timeout: 0 }
+share: { domain: 7, publish: ["(pose _)"], lease: 2 }
+)yaml";
+  auto perception = kernelFor("perception", kPerception);
+  auto other = kernelFor("second", second);
+  auto planner = kernelFor("planner", kPlanner);
+  std::vector<Kernel*> all{perception.get(), other.get(), planner.get()};
+  perception->addFact("(pose objA){ pos=[1, 1, 1] }");
+  REQUIRE(tickUntil(all, [&] { return holds(*planner, "(pose objA){ pos=[1, 1, 1] }"); }));
+  other->addFact("(pose objA){ pos=[2, 2, 2] }");
+  REQUIRE(tickUntil(all, [&] { return holds(*planner, "(pose objA){ pos=[2, 2, 2] }"); }));
+  CHECK(planner->factOrigin("(pose objA)") == "second");
+  other->addFact("(pose objA)!");
+  REQUIRE(tickUntil(all, [&] { return holds(*planner, "(pose objA){ pos=[1, 1, 1] }"); }));
+  CHECK(planner->factOrigin("(pose objA)") == "perception");
+  perception->addFact("(pose objA)!");
+  REQUIRE(tickUntil(all, [&] { return !planner->isTrue("(pose objA)"); }));
+}
+
+TEST_CASE("a second kernel with the same name is ignored with a warning") {
+  const char* impostor = R"yaml(name: planner
+kernel: { clock: lockstep, timeout: 0 }
+share: { domain: 7, publish: ["(pose _)"], lease: 2 }
+)yaml";
+  auto planner = kernelFor("planner", kPlanner);
+  std::vector<std::string> log;
+  planner->logger().setSink([&](const std::string& line) { log.push_back(line); });
+  auto other = kernelFor("impostor", impostor);
+  other->addFact("(pose objA){ pos=[1, 1, 1] }");
+  auto warned = [&] {
+    return std::any_of(log.begin(), log.end(), [](const std::string& l) {
+      return l.find("also named 'planner'") != std::string::npos;
+    });
+  };
+  REQUIRE(tickUntil({planner.get(), other.get()}, warned));
+  CHECK_FALSE(planner->isTrue("(pose objA)"));
+}
+
+TEST_CASE("a kernel whose DDS configuration is refused runs on alone with (error share)") {
+  relact::test::useLoopbackCyclone();
+  const std::string saved = std::getenv("CYCLONEDDS_URI");
+  setenv("CYCLONEDDS_URI", "<CycloneDDS><Domain><NoSuchElement/></Domain></CycloneDDS>", 1);
+  auto lonely = kernelFor("lonely", R"yaml(name: lonely
+kernel: { clock: lockstep, timeout: 0 }
+share: { domain: 9, publish: ["(pose _)"] }
+)yaml");
+  lonely->addFact("(pose objA)");
+  lonely->tick();
+  setenv("CYCLONEDDS_URI", saved.c_str(), 1);
+  CHECK(lonely->isTrue("(error share)"));
+  CHECK(lonely->query("(error share)").front().find("dds_create_domain") != std::string::npos);
+  CHECK(lonely->isTrue("(pose objA)"));
 }
