@@ -44,6 +44,7 @@ void Kernel::startSharing() {
 }
 
 void Kernel::shareChange(const StateChange& change) {
+  if (!share_->mayPublish(change.fact.predicate())) return;
   if (change.op == ChangeOp::Add)
     share_->localAdd(change.fact.get());
   else

@@ -111,6 +111,10 @@ void FactBridge::localAdd(const Fact& fact) {
   written_.insert(tuple);
 }
 
+bool FactBridge::mayPublish(const std::string& predicate) const {
+  return writer_ > 0 && publish_.mayMatch(predicate);
+}
+
 void FactBridge::localRemove(const Fact& fact) {
   if (writer_ <= 0) return;
   std::string tuple = fact.tupleString();

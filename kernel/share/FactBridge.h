@@ -36,6 +36,9 @@ class FactBridge {
   /// A change of the local state: written when it matches `publish` and the fact is this
   /// kernel's own (a fact another kernel shared is never sent back).
   void localAdd(const Fact& fact);
+  /// False when no `publish` pattern can match a fact with this predicate (so that the kernel
+  /// does not build every changed fact of a busy rule set).
+  bool mayPublish(const std::string& predicate) const;
   void localRemove(const Fact& fact);
   /// What arrived since the last call, as facts to apply (removals negated), in arrival order.
   std::vector<Fact> receive();

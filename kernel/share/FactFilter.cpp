@@ -26,4 +26,13 @@ bool FactFilter::matches(const std::vector<std::string>& tuple) const {
   return false;
 }
 
+bool FactFilter::mayMatch(const std::string& predicate) const {
+  for (const Fact& pattern : patterns_) {
+    if (pattern.symbols.empty()) continue;
+    const std::string& head = pattern.symbols.front();
+    if (head == predicate || head == "_" || head[0] == '?') return true;
+  }
+  return false;
+}
+
 }  // namespace relact::internal

@@ -11,6 +11,8 @@ class FactFilter {
  public:
   explicit FactFilter(std::vector<Fact> patterns) : patterns_(std::move(patterns)) {}
   bool matches(const std::vector<std::string>& tuple) const;
+  /// True when some pattern's first symbol is `predicate`, `_` or a variable.
+  bool mayMatch(const std::string& predicate) const;
   bool empty() const { return patterns_.empty(); }
 
  private:
