@@ -5,6 +5,9 @@
 
 namespace relact::test {
 
+/// A folder under the temporary directory for this test process, removed when it exits.
+std::string temporaryFolder(const std::string& name);
+
 /// The loopback configuration of docs/sharing.md (its xml block after the loopback mark).
 std::string loopbackConfiguration();
 

@@ -23,8 +23,8 @@ using relact::internal::loadScenario;
 namespace {
 
 std::string scenarioFile(const std::string& name, const std::string& body) {
-  fs::path dir = fs::temp_directory_path() / ("relact-share-" + relact::test::useLoopbackCyclone());
-  fs::create_directories(dir);
+  relact::test::useLoopbackCyclone();
+  static const fs::path dir = relact::test::temporaryFolder("scenarios");
   fs::path file = dir / (name + ".yaml");
   std::ofstream(file) << body;
   return file.string();

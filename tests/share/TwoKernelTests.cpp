@@ -27,12 +27,8 @@ struct Run {
 };
 
 Run runFolder(const std::string& name) {
-  static int counter = 0;
-  fs::path dir = fs::temp_directory_path() /
-                 ("relact-share-" + std::to_string(getpid()) + "-" + std::to_string(counter++) +
-                  "-" + name);
-  fs::create_directories(dir);
-  return {dir.string(), (dir / "events.jsonl").string()};
+  std::string dir = relact::test::temporaryFolder(name);
+  return {dir, dir + "/events.jsonl"};
 }
 
 Subprocess start(const std::string& scenario, const Run& run) {
