@@ -28,15 +28,21 @@ dds_duration_t nanoseconds(double seconds) {
 }  // namespace
 
 ShareSettings withEnvironmentOverrides(ShareSettings settings) {
-  if (const char* domain = std::getenv("RELACT_SHARE_DOMAIN"); domain && *domain)
-    settings.domain = std::atoi(domain);
+  if (const char* domain = std::getenv("RELACT_SHARE_DOMAIN"); domain && *domain) {
+    char* end = nullptr;
+    long id = std::strtol(domain, &end, 10);
+    if (*end != '\0' || id < 0 || id > 232)
+      throw std::runtime_error("share: RELACT_SHARE_DOMAIN='" + std::string(domain) +
+                               "' is not a domain id (0..232)");
+    settings.domain = static_cast<int>(id);
+  }
   if (const char* partition = std::getenv("RELACT_SHARE_PARTITION"); partition && *partition)
     settings.partition = partition;
   return settings;
 }
 
 FactBridge::FactBridge(ShareSettings settings, Report warn)
-    : settings_(withEnvironmentOverrides(std::move(settings))),
+    : settings_(withEnvironmentOverrides(std::move(settings))),  // throws on a bad override
       warn_(std::move(warn)),
       publish_(settings_.publish),
       subscribe_(settings_.subscribe) {

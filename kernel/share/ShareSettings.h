@@ -18,7 +18,8 @@ struct ShareSettings {
 };
 
 /// RELACT_SHARE_DOMAIN and RELACT_SHARE_PARTITION, when set, override the scenario's values (as
-/// ROS_DOMAIN_ID does for ROS 2), so that parallel runs of the same scenarios never meet.
+/// ROS_DOMAIN_ID does for ROS 2), so that parallel runs of the same scenarios never meet. Throws
+/// std::runtime_error for a RELACT_SHARE_DOMAIN that is not a domain id.
 ShareSettings withEnvironmentOverrides(ShareSettings settings);
 
 }  // namespace relact::internal
