@@ -149,6 +149,7 @@ void Kernel::tick() {
   stepActivities();
   settle();
   retryZombies();
+  flushSharedFacts();
 }
 
 void Kernel::advanceClock() {

@@ -152,6 +152,7 @@ class Kernel {
   void exchangeSharedFacts();
   void startSharing();
   void shareChange(const StateChange& change);
+  void flushSharedFacts();
   void stopSharing();
 
   KernelOptions options_;

@@ -51,6 +51,10 @@ void Kernel::shareChange(const StateChange& change) {
     share_->localRemove(change.fact.get());
 }
 
+void Kernel::flushSharedFacts() {
+  if (share_) share_->flush();
+}
+
 void Kernel::stopSharing() {
   std::lock_guard<std::mutex> lock(shareMutex_);
   share_.reset();

@@ -135,6 +135,10 @@ void FactBridge::localRemove(const Fact& fact) {
   if (rc < 0) warn_("share: " + ddsError("dds_unregister_instance", rc) + " for " + tuple);
 }
 
+void FactBridge::flush() {
+  if (writer_ > 0) dds_write_flush(writer_);
+}
+
 std::vector<Fact> FactBridge::receive() {
   std::vector<Fact> out;
   if (reader_ <= 0) return out;

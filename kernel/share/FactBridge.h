@@ -40,6 +40,8 @@ class FactBridge {
   /// does not build every changed fact of a busy rule set).
   bool mayPublish(const std::string& predicate) const;
   void localRemove(const Fact& fact);
+  /// Sends what this tick wrote, when Cyclone batches writes (Internal/WriteBatch).
+  void flush();
   /// What arrived since the last call, as facts to apply (removals negated), in arrival order.
   std::vector<Fact> receive();
   /// The name of the kernel a shared fact came from, "" for a fact of this kernel. Any thread.
