@@ -19,3 +19,7 @@ target_compile_definitions(share_process_tests PRIVATE
 add_dependencies(share_process_tests relact ObjectDetector Control)
 add_test(NAME share_processes COMMAND share_process_tests)
 set_tests_properties(share_processes PROPERTIES TIMEOUT 120)
+if(RELACT_TSAN)
+  set_tests_properties(share share_processes PROPERTIES
+    ENVIRONMENT "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+endif()
