@@ -32,6 +32,9 @@ std::shared_ptr<CycloneDomain> CycloneDomain::acquire(int domainId, double lease
   if (auto existing = g_domains[domainId].lock()) return existing;
   std::string config = cycloneConfiguration(leaseSeconds);
   dds_entity_t handle = dds_create_domain(static_cast<dds_domainid_t>(domainId), config.c_str());
+  // Another part of the process (a DDS library of the user's, or a domain of ours still being
+  // deleted) has the domain already: use it as it is configured.
+  if (handle == DDS_RETCODE_PRECONDITION_NOT_MET) handle = 0;
   if (handle < 0)
     throw std::runtime_error(ddsError("dds_create_domain", handle) + " (domain " +
                              std::to_string(domainId) + ", CYCLONEDDS_URI and lease " +
@@ -42,7 +45,7 @@ std::shared_ptr<CycloneDomain> CycloneDomain::acquire(int domainId, double lease
 }
 
 CycloneDomain::~CycloneDomain() {
-  dds_delete(handle_);
+  if (handle_ > 0) dds_delete(handle_);
 }
 
 }  // namespace relact::internal
