@@ -9,12 +9,15 @@ add_library(relact_kernel STATIC
   PluginReloader.cpp
   KernelReload.cpp
   KernelCheck.cpp
+  KernelShare.cpp
   Scenario.cpp
   ScenarioWarnings.cpp
+  ShareSection.cpp
   SharedState.cpp
   YamlReader.cpp)
 add_library(relact::kernel ALIAS relact_kernel)
 target_include_directories(relact_kernel PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
 target_link_libraries(relact_kernel PUBLIC
-  relact::sdk relact_common relact::relational relact::planning relact::world yaml-cpp
+  relact::sdk relact_common relact::relational relact::planning relact::world relact::share
+  yaml-cpp
   Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})

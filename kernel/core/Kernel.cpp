@@ -14,6 +14,7 @@
 #include "core/ScenarioWarnings.h"
 #include "core/WallClock.h"
 #include "relational/FactParser.h"
+#include "share/FactBridge.h"
 #include "world/SimWorld.h"
 #include "world/WorldSpec.h"
 
@@ -161,10 +162,12 @@ void Kernel::tick() {
   advanceClock();
   advanceWorld();
   fireScriptedEvents();
+  exchangeSharedFacts();
   settle();  // facts added since the last tick start their activities before the step
   stepActivities();
   settle();
   retryZombies();
+  flushSharedFacts();
 }
 
 void Kernel::advanceClock() {
@@ -278,6 +281,7 @@ void Kernel::publish(const StateChange& change) {
   // not build a Fact for each of them.
   FactEvent event{time_.load(), change.op, change.fact.text()};
   for (const FactListener& listener : listeners_) listener(event);
+  if (share_) shareChange(change);
   if (change.op != ChangeOp::Add) return;
   if (scenario_.goal && matches(change.fact, *scenario_.goal)) goalSeen_ = true;
   if (failSeen_.empty())
@@ -408,6 +412,7 @@ void Kernel::shutdown() {
     }
   }
   zombies_.clear();
+  stopSharing();
 }
 
 }  // namespace relact::internal

@@ -10,6 +10,7 @@
 
 #include "relational/Fact.h"
 #include "relational/RuleSet.h"
+#include "share/ShareSettings.h"
 
 namespace relact::internal {
 
@@ -51,6 +52,7 @@ struct Scenario {
   std::vector<Fact> fail;
   /// planning.actions: go-fact predicate -> activity fact template ($1 the first argument).
   std::map<std::string, std::string> planningActions;
+  std::optional<ShareSettings> share;  ///< facts shared with other kernels (docs/sharing.md)
 };
 
 /// Reads and validates a scenario file. Throws InputError naming the file, line and column.
