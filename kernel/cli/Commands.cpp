@@ -67,7 +67,17 @@ int runCommand(const CommandLine& cl) {
     Scenario scenario = scenarioWithOverrides(cl);
     KernelOptions options = kernelOptions(cl);
     fs::create_directories(options.outputDir);
+    Kernel* running = nullptr;
+    // A second Ctrl+C while a plugin's step hangs: the watchdog thread ends the run without the
+    // stuck kernel thread (the events are flushed line by line already).
+    options.emergencyExit = [&cl, &running] {
+      if (cl.has("final-state")) writeFinalState(cl.value("final-state"), running->facts());
+      std::fflush(stdout);
+      std::fprintf(stderr, "relact: interrupted: interrupted twice while a plugin was stuck\n");
+      std::_Exit(kExitInterrupted);
+    };
     Kernel kernel(options);
+    running = &kernel;
     std::unique_ptr<JsonEventLog> events;
     if (cl.has("events")) events = std::make_unique<JsonEventLog>(cl.value("events"));
     bool quiet = cl.hasSwitch("quiet");

@@ -38,6 +38,8 @@ KernelOptions kernelOptions(const CommandLine& cl) {
   o.pluginFolders = cl.values("plugin-path");
   o.outputDir = cl.value("out", ".");
   o.watchPlugins = !cl.hasSwitch("no-watch");
+  o.isolate = cl.values("isolate");
+  o.isolateAll = cl.hasSwitch("isolate-all");
   return o;
 }
 

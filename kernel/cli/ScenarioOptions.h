@@ -13,7 +13,7 @@ namespace relact::internal {
 std::string scenarioArgument(const CommandLine& cl);
 /// loadScenario of it with --clock and --timeout applied. Throws InputError or UsageError.
 Scenario scenarioWithOverrides(const CommandLine& cl);
-/// --plugin-path (repeatable), --out and --no-watch.
+/// --plugin-path (repeatable), --out, --no-watch, --isolate (repeatable) and --isolate-all.
 KernelOptions kernelOptions(const CommandLine& cl);
 /// Runs a command's body and returns its exit code: an InputError is printed and gives 2, any
 /// other exception is printed and gives 1 (a UsageError goes on to main, which prints the usage).

@@ -17,6 +17,8 @@ const char* kUsage =
     "                           [--final-state FILE] [--plugin-path DIR]... [--out DIR] [--quiet]\n"
     "                           [--no-watch]   (default: reload a plugin when its file changes;\n"
     "                                           SIGHUP reloads every plugin)\n"
+    "                           [--isolate TYPE]... [--isolate-all]   (run activity types in\n"
+    "                                           worker processes: docs/isolation.md)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
     "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
@@ -36,8 +38,9 @@ int main(int argc, char** argv) {
   }
   try {
     CommandLine cl = parseCommandLine(
-        argc, argv, {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir"},
-        {"quiet", "threaded", "no-watch"});
+        argc, argv,
+        {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir", "isolate"},
+        {"quiet", "threaded", "no-watch", "isolate-all"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "plugins") return pluginsCommand(cl);

@@ -24,12 +24,25 @@ ActivityHost::~ActivityHost() {
   if (instance_) stop(2.0);
 }
 
+ActivityPlacement& ActivityHost::placement() {
+  static InProcessPlacement inProcess;
+  return services_.placement ? *services_.placement : inProcess;
+}
+
 void ActivityHost::start() {
   setState(CONFIGURE, "");
   Outcome outcome;
-  instance_ = type_.factory->create(&outcome);
+  {
+    StepWatchdog::Call call(services_.watchdog, key_, "constructor");
+    PlacedType placed{type_.name, type_.factory,
+                      type_.library ? type_.library->loadedCopy() : type_.file};
+    instance_ = placement().create(placed, &outcome);
+  }
   if (!instance_) return fail(outcome, "constructor");
-  outcome = instance_->configure(this, key_, fact_.symbols, fact_.params);
+  {
+    StepWatchdog::Call call(services_.watchdog, key_, "configure");
+    outcome = instance_->configure(this, key_, fact_.symbols, fact_.params);
+  }
   if (!outcome.ok) return fail(outcome, "configure");
   if (stateNumber() == CONFIGURE) setKernelState(RUNNING, "");
   if (stateNumber() != RUNNING) return;
@@ -39,13 +52,28 @@ void ActivityHost::start() {
 
 void ActivityHost::step(double dt) {
   if (!instance_ || failed_ || suspended_) return;
-  Outcome outcome = instance_->step(dt);
+  if (instance_->workerFailed()) {
+    // The worker's exception has set the state already; like any other failure, it ends the
+    // steps.
+    failed_ = true;
+    services_.logger->error(key_, "worker thread failed (see the state fact); no more steps");
+    return;
+  }
+  Outcome outcome;
+  {
+    StepWatchdog::Call call(services_.watchdog, key_, "activitySpinnerStep");
+    outcome = instance_->step(dt);
+  }
   if (!outcome.ok) fail(outcome, "activitySpinnerStep");
 }
 
 void ActivityHost::interrupt(int signum) {
   if (!instance_) return;
-  Outcome outcome = instance_->interrupt(signum);
+  Outcome outcome;
+  {
+    StepWatchdog::Call call(services_.watchdog, key_, "interruptHandler");
+    outcome = instance_->interrupt(signum);
+  }
   if (!outcome.ok) fail(outcome, "interruptHandler");
 }
 
@@ -74,9 +102,18 @@ bool ActivityHost::stop(double timeoutSeconds) {
 
 bool ActivityHost::tryDestroy(double timeoutSeconds) {
   if (!instance_) return true;
-  if (!instance_->stopWorker(timeoutSeconds)) return false;
+  bool stopped;
+  {
+    StepWatchdog::Call call(services_.watchdog, key_, "stopping the worker of");
+    stopped = instance_->stopWorker(timeoutSeconds);
+  }
+  if (!stopped) return false;
   inDestructor_ = true;
-  Outcome outcome = instance_->destroy();
+  Outcome outcome;
+  {
+    StepWatchdog::Call call(services_.watchdog, key_, "destructor");
+    outcome = instance_->destroy();
+  }
   inDestructor_ = false;
   instance_ = nullptr;
   if (!outcome.ok)
@@ -87,13 +124,16 @@ bool ActivityHost::tryDestroy(double timeoutSeconds) {
 void ActivityHost::fail(const Outcome& outcome, const char* where) {
   failed_ = true;
   services_.logger->error(key_, std::string(where) + ": " + outcome.message);
-  setKernelState(outcome.state, outcome.message);
+  // A crash or a kill of the worker process the activity ran in names the signal.
+  std::string signal = instance_ ? placement().processFault(*instance_) : std::string();
+  setKernelState(outcome.state, outcome.message, signal);
 }
 
-void ActivityHost::setKernelState(int statenum, const std::string& message) {
+void ActivityHost::setKernelState(int statenum, const std::string& message,
+                                  const std::string& signal) {
   // The activity's own statenum follows, as if it had called changeState itself.
   if (instance_) instance_->activity().statenum = statenum;
-  setState(statenum, message);
+  writeState(statenum, message, signal);
 }
 
 int ActivityHost::stateNumber() const {
@@ -102,11 +142,17 @@ int ActivityHost::stateNumber() const {
 }
 
 void ActivityHost::setState(int statenum, const std::string& message) {
+  writeState(statenum, message, "");
+}
+
+void ActivityHost::writeState(int statenum, const std::string& message,
+                              const std::string& signal) {
   if (detached_) return;
   std::lock_guard<std::mutex> lock(stateMutex_);
   Fact stateFact;
   stateFact.symbols = stateTupleFor(statenum, fact_.symbols);
   if (!message.empty()) stateFact.params.set("msg", message);
+  if (!signal.empty()) stateFact.params.set("signal", signal);
   services_.state->withExclusive([&](RelationalState& state) {
     if (!stateTuple_.empty() && stateTuple_ != stateFact.symbols) state.remove(stateTuple_);
     state.add(stateFact);

@@ -10,6 +10,8 @@
 #include "core/Logger.h"
 #include "core/PluginLoader.h"
 #include "core/SharedState.h"
+#include "core/StepWatchdog.h"
+#include "isolation/ActivityPlacement.h"
 #include "relact/ActivityContext.h"
 #include "relational/Fact.h"
 
@@ -23,6 +25,10 @@ struct KernelServices {
   std::function<double()> time;
   std::string inputDir;
   std::string outputDir;
+  /// Where the activity runs: nullptr for the kernel's own process.
+  ActivityPlacement* placement = nullptr;
+  /// Times the calls into plugin code; may be null.
+  StepWatchdog* watchdog = nullptr;
 };
 
 class ActivityHost final : public ActivityContext {
@@ -68,7 +74,9 @@ class ActivityHost final : public ActivityContext {
 
  private:
   void fail(const Outcome& outcome, const char* where);
-  void setKernelState(int statenum, const std::string& message);
+  void setKernelState(int statenum, const std::string& message, const std::string& signal = "");
+  void writeState(int statenum, const std::string& message, const std::string& signal);
+  ActivityPlacement& placement();
   void removeStateFact();
 
   KernelServices services_;
@@ -80,8 +88,9 @@ class ActivityHost final : public ActivityContext {
   int state_ = CONFIGURE;
   std::vector<std::string> stateTuple_;
   std::atomic<bool> detached_{false};
-  bool destructorMayApplyFacts_ = false;  ///< kernel thread only
-  bool inDestructor_ = false;             ///< kernel thread only
+  // Written by the kernel thread, read where a worker process's requests are answered.
+  std::atomic<bool> destructorMayApplyFacts_{false};
+  std::atomic<bool> inDestructor_{false};
   bool failed_ = false;
   bool suspended_ = false;
 };

@@ -76,6 +76,7 @@ KernelServices Kernel::services() {
   s.time = [this] { return time_.load(); };
   s.inputDir = scenario_.dir;
   s.outputDir = options_.outputDir;
+  s.watchdog = &watchdog_;
   return s;
 }
 
@@ -114,6 +115,11 @@ void Kernel::load(const Scenario& scenario) {
     for (const std::string& problem : reloader_.watch(files, existing))
       logger_.warning("plugins", problem);
   }
+  for (const std::string& type : scenario_.isolate)
+    if (!loader_.find(type))
+      logger_.warning("plugins", scenario_.file + ": plugins.isolate names '" + type +
+                                     "', which no loaded plugin provides");
+  watchdog_.setBudget(scenario_.kernel.stepBudget > 0 ? scenario_.kernel.stepBudget : dt());
   chainer_ = std::make_unique<ForwardChainer>(scenario_.rules, scenario_.kernel.maxChainIterations);
   eventFired_.assign(scenario_.events.size(), false);
   eventArmedAt_.assign(scenario_.events.size(), -1.0);
@@ -294,7 +300,9 @@ void Kernel::react(const StateChange& change) {
 
 void Kernel::startActivity(const Fact& fact) {
   const ActivityType* type = loader_.find(fact.symbols.front());
-  auto host = std::make_unique<ActivityHost>(services(), fact, *type);
+  KernelServices s = services();
+  s.placement = placementFor(type->name);
+  auto host = std::make_unique<ActivityHost>(s, fact, *type);
   ActivityHost* raw = host.get();
   hosts_[raw->key()] = std::move(host);
   startOrder_.push_back(raw->key());
@@ -343,6 +351,7 @@ void Kernel::handleInterrupts() {
 }
 
 RunResult Kernel::run(double timeout, bool untilStopped) {
+  startWatchdog();
   RunResult result;
   auto pendingEvents = [this] {
     return std::find(eventFired_.begin(), eventFired_.end(), false) != eventFired_.end();
@@ -390,6 +399,7 @@ void Kernel::shutdown() {
     }
   }
   zombies_.clear();
+  workers_.reset();  // the worker processes quit (a later activity starts a fresh one)
 }
 
 }  // namespace relact::internal

@@ -15,7 +15,9 @@
 #include "core/PluginReloader.h"
 #include "core/Scenario.h"
 #include "core/SharedState.h"
+#include "core/StepWatchdog.h"
 #include "core/TickStatistics.h"
+#include "isolation/WorkerPlacement.h"
 
 namespace relact::internal {
 
@@ -37,6 +39,14 @@ struct KernelOptions {
   /// How long a changed plugin file must stay quiet before it is loaded, in wall seconds.
   double reloadDebounce = 0.3;
   std::FILE* logStream = stderr;
+  /// Activity types that run in relact-worker processes (--isolate), besides the scenario's
+  /// plugins.isolate; isolateAll puts every type there (--isolate-all).
+  std::vector<std::string> isolate;
+  bool isolateAll = false;
+  /// Called on the watchdog thread when a second Ctrl+C within 2 s finds the kernel thread stuck
+  /// inside plugin code, after the pending changes went to the listeners: writes what the run
+  /// must leave behind and ends the process (it must not return). Unset: no watchdog thread.
+  std::function<void()> emergencyExit;
 };
 
 struct FactEvent {
@@ -90,7 +100,10 @@ class Kernel {
   void requestStop() { stopRequested_.store(true); }
   /// What SIGINT does: calls interruptHandler(signum) of every live activity. Async-signal-safe:
   /// only counts the request; the kernel thread handles it at the next tick.
-  void requestInterrupt() { interruptRequests_.fetch_add(1); }
+  void requestInterrupt() {
+    interruptsReceived_.fetch_add(1);
+    interruptRequests_.fetch_add(1);
+  }
   /// Interrupts handled so far (a shell's wait gives up when this changes).
   std::uint64_t interruptsHandled() const { return interruptsHandled_.load(); }
   /// Hot reload (SPEC §5) of the plugin that provides activity type `name`, or whose file has
@@ -143,6 +156,12 @@ class Kernel {
   /// `pattern` with `_` and ?variables, as the goal and fail facts are given.
   bool matches(const ChangedFact& fact, const Fact& pattern) const;
   KernelServices services();
+  /// Where instances of `type` run (in process, or a worker process when isolated).
+  ActivityPlacement* placementFor(const std::string& type);
+  bool isolated(const std::string& type) const;
+  void startWatchdog();
+  /// The watchdog thread's end of a run whose kernel thread is stuck in plugin code.
+  [[noreturn]] void takeOverStuckRun(const std::string& stuckIn, double seconds);
 
   KernelOptions options_;
   Scenario scenario_;
@@ -179,6 +198,11 @@ class Kernel {
   bool changedThisTick_ = false;
   bool chainErrorReported_ = false;
   bool worldFailed_ = false;
+  // Isolation and the watchdog (docs/isolation.md). Declared last: destroyed first, before the
+  // world that worker processes read.
+  std::atomic<std::uint64_t> interruptsReceived_{0};
+  std::unique_ptr<WorkerPlacement> workers_;
+  StepWatchdog watchdog_{logger_};
 };
 
 const char* toString(RunOutcome outcome);

@@ -28,6 +28,8 @@ class ScenarioReader {
     if (root["world"]) s.world = root["world"];
     if (root["kernel"]) s.kernel = readKernel(root["kernel"]);
     if (root["plugins"]) s.pluginPaths = readPlugins(root["plugins"], s.dir);
+    if (root["plugins"] && root["plugins"]["isolate"])
+      s.isolate = yaml_.strings(root["plugins"]["isolate"], "plugins.isolate");
     if (root["facts"]) s.facts = readFacts(root["facts"], "facts");
     if (root["rules_files"])
       for (const std::string& f : yaml_.strings(root["rules_files"], "rules_files"))
@@ -46,7 +48,8 @@ class ScenarioReader {
   }
 
   KernelSettings readKernel(const YAML::Node& node) {
-    yaml_.checkKeys(node, "kernel", {"rate_hz", "clock", "timeout", "max_chain_iterations", "worker_wait"});
+    yaml_.checkKeys(node, "kernel", {"rate_hz", "clock", "timeout", "max_chain_iterations", "worker_wait",
+                                     "step_budget", "step_timeout", "worker_memory_mb"});
     KernelSettings k;
     if (node["rate_hz"]) {
       k.rateHz = yaml_.number(node["rate_hz"], "kernel.rate_hz");
@@ -63,11 +66,18 @@ class ScenarioReader {
       k.maxChainIterations =
           static_cast<int>(yaml_.number(node["max_chain_iterations"], "kernel.max_chain_iterations"));
     if (node["worker_wait"]) k.workerWait = yaml_.number(node["worker_wait"], "kernel.worker_wait");
+    if (node["step_budget"]) k.stepBudget = yaml_.number(node["step_budget"], "kernel.step_budget");
+    if (node["step_timeout"]) {
+      k.stepTimeout = yaml_.number(node["step_timeout"], "kernel.step_timeout");
+      if (!(k.stepTimeout > 0)) yaml_.fail(node["step_timeout"], "kernel.step_timeout must be > 0 (wall seconds)");
+    }
+    if (node["worker_memory_mb"])
+      k.workerMemoryMb = yaml_.number(node["worker_memory_mb"], "kernel.worker_memory_mb");
     return k;
   }
 
   std::vector<std::string> readPlugins(const YAML::Node& node, const std::string& dir) {
-    yaml_.checkKeys(node, "plugins", {"path"});
+    yaml_.checkKeys(node, "plugins", {"path", "isolate"});
     std::vector<std::string> out;
     if (node["path"])
       for (const std::string& p : yaml_.strings(node["path"], "plugins.path"))

@@ -22,6 +22,14 @@ struct KernelSettings {
   /// Lockstep: wall seconds to hold simulated time for a worker before treating it as a
   /// background job.
   double workerWait = 5.0;
+  /// Wall seconds a step may take before it is logged; <= 0: one tick (1 / rate_hz).
+  double stepBudget = 0.0;
+  /// Isolated activities: wall seconds a call into plugin code may take before the worker
+  /// process is killed.
+  double stepTimeout = 1.0;
+  /// Isolated activities: resident memory of a worker process, in MB, before it is killed;
+  /// <= 0: no limit.
+  double workerMemoryMb = 2048.0;
 };
 
 /// A scripted change: at a time, or `after` seconds once `when` holds; moves an object, or adds
@@ -43,6 +51,7 @@ struct Scenario {
   YAML::Node world;  ///< null when the scenario has no world
   KernelSettings kernel;
   std::vector<std::string> pluginPaths;  ///< resolved
+  std::vector<std::string> isolate;      ///< plugins.isolate: types that run in worker processes
   std::vector<Fact> facts;
   RuleSet rules;
   std::vector<ScriptedEvent> events;

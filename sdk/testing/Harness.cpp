@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,27 @@ std::string freshTempDir(const char* what) {
                                    "-" + std::to_string(counter++));
   fs::create_directories(dir);
   return dir.string();
+}
+
+// RELACT_ISOLATE=all (or TYPE,TYPE): the suite's activities run in worker processes, so that
+// every plugin suite can be run a second time isolated (docs/isolation.md).
+void applyIsolationFromEnvironment(KernelOptions& options) {
+  const char* env = std::getenv("RELACT_ISOLATE");
+  if (!env || !*env) return;
+  std::string list = env;
+  if (list == "all") {
+    options.isolateAll = true;
+    return;
+  }
+  std::string type;
+  for (char c : list + ",") {
+    if (c != ',') {
+      type += c;
+    } else if (!type.empty()) {
+      options.isolate.push_back(type);
+      type.clear();
+    }
+  }
 }
 
 std::string bundledFolderOrThrow() {
@@ -64,6 +86,7 @@ Harness::Harness(const std::string& scenarioYaml, std::vector<std::string> plugi
   if (options.loadBundledPlugins) ko.pluginFolders.push_back(bundledFolderOrThrow());
   ko.outputDir = impl_->outputDir;
   ko.logStream = options.verbose ? stderr : nullptr;
+  applyIsolationFromEnvironment(ko);
   impl_->kernel = std::make_unique<Kernel>(ko);
   impl_->kernel->logger().setSink([this](const std::string& line) {
     std::lock_guard<std::mutex> lock(impl_->logMutex);

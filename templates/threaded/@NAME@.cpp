@@ -38,7 +38,7 @@ struct @NAME@ : relact::ThreadedActivity {
     std::snprintf(value, sizeof value, "%.17g", sum);
     setFact(about("result") + "{ value=" + value + " }");
     completed = true;
-    changeState(relact::CONV);
+    finishWith(relact::CONV);  // an interrupt that arrived meanwhile keeps its ABORT
   }
 
   // On the kernel's thread, every tick, also while open() runs (in lockstep simulated time waits

@@ -23,6 +23,13 @@ using relact::test::waitForText;
 
 namespace {
 
+/// RELACT_ISOLATE=all (the suite's second ctest run): every activity in a worker process.
+std::vector<std::string> withIsolation(std::vector<std::string> args) {
+  const char* isolate = getenv("RELACT_ISOLATE");
+  if (isolate && std::string(isolate) == "all") args.push_back("--isolate-all");
+  return args;
+}
+
 struct Event {
   double t = 0;
   std::string op;     ///< "add" or "del"
@@ -91,8 +98,8 @@ Run run(const std::string& variant) {
   Run r;
   r.outDir = tmpl;
   const std::string events = (r.outDir / "events.jsonl").string();
-  auto p = runRelact({"run", std::string(EXPERIMENT_DIR) + "/" + variant + ".yaml", "--out",
-                      r.outDir.string(), "--events", events, "--quiet"});
+  auto p = runRelact(withIsolation({"run", std::string(EXPERIMENT_DIR) + "/" + variant + ".yaml",
+                                    "--out", r.outDir.string(), "--events", events, "--quiet"}));
   r.exitCode = p.exitCode;
   r.out = p.out;
   r.err = p.err;
@@ -212,8 +219,9 @@ TEST_CASE("Ctrl+C while KOMO runs: abort KOMO, the kernel keeps running, a secon
   REQUIRE(mkdtemp(tmpl.data()) != nullptr);
   const fs::path out = tmpl;
   const std::string events = (out / "events.jsonl").string();
-  Subprocess p({RELACT_BINARY, "run", std::string(EXPERIMENT_DIR) + "/interrupt.yaml", "--out",
-                out.string(), "--events", events, "--timeout", "300", "--quiet"});
+  Subprocess p(withIsolation({RELACT_BINARY, "run", std::string(EXPERIMENT_DIR) + "/interrupt.yaml",
+                              "--out", out.string(), "--events", events, "--timeout", "300",
+                              "--quiet"}));
   REQUIRE(waitForText(events, "(running KOMO)", 10.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   p.signal(SIGINT);

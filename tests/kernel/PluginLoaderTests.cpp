@@ -46,7 +46,8 @@ TEST_CASE("a library without the factory is refused") {
 
 TEST_CASE("a plugin built for another SDK ABI version is refused") {
   PluginError e = onlyRefusal({dir("wrongabi")});
-  CHECK(e.reason().find("SDK ABI version 99") != std::string::npos);
+  CHECK(e.reason().find("SDK ABI version " +
+                        std::to_string(relact::internal::SDK_ABI_VERSION + 98)) != std::string::npos);
   CHECK(e.reason().find("rebuild") != std::string::npos);
 }
 

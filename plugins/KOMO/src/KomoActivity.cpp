@@ -40,7 +40,7 @@ struct KOMO : ThreadedActivity {
       throw FileException(std::string("KOMO: ") + e.what());
     }
     log(summary(result, path));
-    if (!stopRequested()) changeState(CONV);
+    finishWith(CONV);  // an interrupt that came while the file was written keeps its ABORT
   }
 
   komo::Specs readSpecs() {

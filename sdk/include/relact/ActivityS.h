@@ -154,6 +154,17 @@ struct ActivityS : Activity {
   }
 
  protected:
+  /// changeState, unless `veto()` (called under the state lock) returns true. Returns whether
+  /// the state changed. For state changes that must not race with another thread's.
+  template <class Veto>
+  bool changeStateUnless(int newStatenum, Veto veto) {
+    std::lock_guard<std::mutex> lock(stateMutex_);
+    if (veto()) return false;
+    statenum = newStatenum;
+    if (context_) context_->setState(newStatenum, std::string());
+    return true;
+  }
+
   ActivityContext& context() const {
     if (!context_) throw ActivityException("activity is not attached to a kernel yet");
     return *context_;

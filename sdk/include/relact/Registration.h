@@ -12,7 +12,7 @@ namespace relact {
 namespace internal {
 
 /// Bumped whenever the layout of anything in this SDK that crosses the plugin boundary changes.
-constexpr int SDK_ABI_VERSION = 1;
+constexpr int SDK_ABI_VERSION = 2;
 
 /// Result of one guarded call into plugin code.
 struct Outcome {
@@ -52,6 +52,9 @@ class ActivityInstance {
   virtual bool stopWorker(double timeoutSeconds) noexcept = 0;
   /// True while a ThreadedActivity's open() is still running.
   virtual bool workerRunning() const noexcept = 0;
+  /// True when a ThreadedActivity's open() ended with an exception: the activity has failed
+  /// (its state fact says how) and is stepped no more.
+  virtual bool workerFailed() const noexcept = 0;
   /// Runs the activity's destructor (inside the barrier) and frees this handle.
   virtual Outcome destroy() noexcept = 0;
 };
@@ -77,7 +80,9 @@ class ActivityInstanceImpl final : public ActivityInstance {
         T* a = a_;
         a_->startWorker([a](auto&& work) {
           Outcome o = guarded(work);
-          if (!o.ok) a->changeState(o.state, o.message);
+          if (o.ok) return;
+          a->failed_.store(true, std::memory_order_release);  // before the state shows it
+          a->changeState(o.state, o.message);
         });
       });
     }
@@ -104,6 +109,12 @@ class ActivityInstanceImpl final : public ActivityInstance {
   bool workerRunning() const noexcept override {
     if constexpr (std::is_base_of_v<ThreadedActivity, T>) {
       return a_->workerStarted() && !a_->workerFinished();
+    }
+    return false;
+  }
+  bool workerFailed() const noexcept override {
+    if constexpr (std::is_base_of_v<ThreadedActivity, T>) {
+      return a_->workerFailed();
     }
     return false;
   }

@@ -21,10 +21,24 @@ struct ThreadedActivity : ActivityS {
   bool workerFinished() const { return finished_.load(std::memory_order_acquire); }
   bool workerStarted() const { return started_.load(std::memory_order_acquire); }
 
+  /// From open(): sets the final state (CONV, typically) unless a stop was requested meanwhile
+  /// (an interrupt or the fact's removal), atomically with the interrupt handler's ABORT: an
+  /// interrupt that arrives while the work finishes leaves `abort`, never `conv`. Returns
+  /// whether the state was set.
+  bool finishWith(int finalState) {
+    return changeStateUnless(finalState, [this] { return stopRequested(); });
+  }
+  /// True when open() ended with an exception (its state and message are already set).
+  bool workerFailed() const { return failed_.load(std::memory_order_acquire); }
+
   /// Interrupt: ask the worker to stop and report ABORT.
   void interruptHandler(int signum) override {
-    requestStop();
-    ActivityS::interruptHandler(signum);
+    // Under the state lock, so that a finishWith racing with it sees the stop request.
+    changeStateUnless(ABORT, [this] {
+      requestStop();
+      return false;
+    });
+    (void)signum;
   }
 
   ~ThreadedActivity() noexcept(false) override {
@@ -64,6 +78,7 @@ struct ThreadedActivity : ActivityS {
   std::atomic<bool> stop_{false};
   std::atomic<bool> started_{false};
   std::atomic<bool> finished_{false};
+  std::atomic<bool> failed_{false};
   std::thread worker_;
   std::mutex doneMutex_;
   std::condition_variable doneCv_;

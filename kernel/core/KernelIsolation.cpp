@@ -1,0 +1,57 @@
+// Isolation and the watchdog (docs/isolation.md): the kernel's half. Which activity types run in
+// relact-worker processes, and what happens when Ctrl+C finds the kernel thread stuck inside a
+// plugin's code.
+#include <algorithm>
+#include <cstdio>
+
+#include "core/Kernel.h"
+
+namespace relact::internal {
+
+bool Kernel::isolated(const std::string& type) const {
+  auto named = [&](const std::vector<std::string>& list) {
+    return std::find(list.begin(), list.end(), type) != list.end();
+  };
+  return options_.isolateAll || named(options_.isolate) || named(scenario_.isolate);
+}
+
+ActivityPlacement* Kernel::placementFor(const std::string& type) {
+  if (!isolated(type)) return nullptr;
+  if (!workers_) {
+    WorkerLimits limits;
+    limits.stepTimeout = scenario_.kernel.stepTimeout;
+    limits.memoryMb = scenario_.kernel.workerMemoryMb;
+    limits.executable = findWorkerExecutable();
+    limits.cacheDir = loader_.cacheDir();
+    workers_ = std::make_unique<WorkerPlacement>(world_.get(), limits);
+  }
+  return workers_.get();
+}
+
+void Kernel::startWatchdog() {
+  if (!options_.emergencyExit) return;
+  watchdog_.guardInterrupts([this] { return interruptsReceived_.load(); },
+                            [this] { return interruptRequests_.load(); },
+                            [this](const std::string& stuckIn, double seconds) {
+                              takeOverStuckRun(stuckIn, seconds);
+                            });
+}
+
+void Kernel::takeOverStuckRun(const std::string& stuckIn, double seconds) {
+  // The kernel thread is inside plugin code and is parked should it ever return, so this thread
+  // alone touches the kernel now. The state is consistent (its lock is not held by plugin code);
+  // changes made since the last tick boundary go to the event log before the end.
+  char took[32];
+  std::snprintf(took, sizeof took, "%.1f", seconds);
+  logger_.error("kernel", "second interrupt within 2 s while " + stuckIn +
+                              " has not returned for " + took +
+                              " s: writing the final state and exiting without it");
+  for (const StateChange& change : state_.takeChanges()) {
+    FactEvent event{time_.load(), change.op, change.fact.text()};
+    for (const FactListener& listener : listeners_) listener(event);
+  }
+  options_.emergencyExit();
+  std::_Exit(130);
+}
+
+}  // namespace relact::internal

@@ -1,0 +1,163 @@
+#include "isolation/RemoteInstance.h"
+
+#include <cstdio>
+
+#include "isolation/WorkerProtocol.h"
+
+namespace relact::internal {
+
+namespace {
+
+WireWriter commandFor(WorkerCommand code, std::uint32_t id) {
+  WireWriter w;
+  w.pod(code);
+  w.pod(id);
+  return w;
+}
+
+}  // namespace
+
+RemoteInstance::RemoteInstance(std::shared_ptr<WorkerProcess> process, const std::string& typeName,
+                               Outcome* out)
+    : process_(std::move(process)), fact_("(" + typeName + ")") {
+  id_ = process_->attach(nullptr);
+  attached_ = true;
+  *out = send(commandFor(WorkerCommand::Create, id_), "constructor",
+              process_->limits().stepTimeout);
+}
+
+std::string RemoteInstance::label(const char* what) const {
+  return std::string(what) + " of " + fact_;
+}
+
+Outcome RemoteInstance::lost(const char* what) const {
+  std::optional<WorkerFault> f = process_->fault();
+  Outcome o;
+  o.ok = false;
+  o.state = ERROR;
+  if (!f) {
+    o.message = label(what) + ": the worker process stopped answering";
+  } else if (f->instance == id_ || f->during.empty()) {
+    o.message = f->what;
+    if (!f->killed && !f->during.empty())
+      o.message += " in " + f->during.substr(0, f->during.find(' '));
+  } else {
+    o.message = f->what + " in " + f->during + ", which shares its worker process";
+  }
+  return o;
+}
+
+Outcome RemoteInstance::send(const WireWriter& command, const char* what, double timeout) {
+  std::string answer;
+  if (!process_->call(command, id_, label(what), timeout, &answer)) return lost(what);
+  try {
+    WireReader in(answer.data(), answer.size());
+    Outcome o = in.outcome();
+    auto status = in.pod<std::uint8_t>();
+    workerRunning_ = (status & kWorkerRunning) != 0;
+    workerFailed_ = (status & kWorkerFailed) != 0;
+    return o;
+  } catch (const std::exception& e) {
+    return {false, ERROR, label(what) + ": " + e.what()};
+  }
+}
+
+Outcome RemoteInstance::configure(ActivityContext* context, const std::string& fact,
+                                  const std::vector<std::string>& symbols,
+                                  const Params& params) noexcept {
+  try {
+    fact_ = fact;
+    process_->bind(id_, context);  // from now on its requests reach the kernel's host
+    WireWriter w = commandFor(WorkerCommand::Configure, id_);
+    w.string(fact);
+    w.strings(symbols);
+    w.params(params);
+    return send(w, "configure", process_->limits().stepTimeout);
+  } catch (const std::exception& e) {
+    return {false, ERROR, label("configure") + ": " + e.what()};
+  }
+}
+
+void RemoteInstance::syncStatenum() {
+  int kernelState = shadow_->statenum.load();
+  if (kernelState == forwardedStatenum_) return;
+  forwardedStatenum_ = kernelState;
+  WireWriter w = commandFor(WorkerCommand::SetStatenum, id_);
+  w.pod<std::int32_t>(kernelState);
+  send(w, "start", process_->limits().stepTimeout);
+}
+
+Outcome RemoteInstance::start() noexcept {
+  syncStatenum();
+  return send(commandFor(WorkerCommand::Start, id_), "start", process_->limits().stepTimeout);
+}
+
+Outcome RemoteInstance::step(double dt) noexcept {
+  syncStatenum();
+  WireWriter w = commandFor(WorkerCommand::Step, id_);
+  w.pod(dt);
+  return send(w, "step", process_->limits().stepTimeout);
+}
+
+Outcome RemoteInstance::interrupt(int signum) noexcept {
+  WireWriter w = commandFor(WorkerCommand::Interrupt, id_);
+  w.pod<std::int32_t>(signum);
+  return send(w, "interruptHandler", process_->limits().stepTimeout);
+}
+
+bool RemoteInstance::stopWorker(double timeoutSeconds) noexcept {
+  if (!workerRunning_ || !process_->alive()) return true;
+  WireWriter w = commandFor(WorkerCommand::StopWorker, id_);
+  w.pod(timeoutSeconds);
+  std::string answer;
+  if (!process_->call(w, id_, label("stopWorker"), timeoutSeconds + process_->limits().stepTimeout,
+                      &answer))
+    return true;  // the child is gone, and its worker with it
+  WireReader in(answer.data(), answer.size());
+  bool stopped = in.boolean();
+  // Without a wait (a hot reload's request, asked again later) "not yet" is an answer.
+  if (!stopped && timeoutSeconds <= 0) return false;
+  if (!stopped) {
+    // In process such a worker would keep its library loaded for ever; here the process goes,
+    // and the worker with it (other instances of the type fail with it).
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", timeoutSeconds);
+    process_->terminate(std::string("the worker thread of ") + fact_ + " did not stop within " +
+                        text + " s");
+  }
+  workerRunning_ = false;
+  return true;
+}
+
+bool RemoteInstance::workerRunning() const noexcept {
+  // A worker that has ended cannot start again by itself: ask the child only while it runs.
+  if (!workerRunning_) return false;
+  auto* self = const_cast<RemoteInstance*>(this);
+  std::string answer;
+  if (!self->process_->call(commandFor(WorkerCommand::WorkerRunning, id_), id_,
+                            label("workerRunning"), process_->limits().stepTimeout, &answer)) {
+    self->workerRunning_ = false;
+    return false;
+  }
+  WireReader in(answer.data(), answer.size());
+  auto status = in.pod<std::uint8_t>();
+  self->workerRunning_ = (status & kWorkerRunning) != 0;
+  self->workerFailed_ = (status & kWorkerFailed) != 0;
+  return workerRunning_;
+}
+
+Outcome RemoteInstance::destroy() noexcept {
+  Outcome o;
+  if (process_->alive())
+    o = send(commandFor(WorkerCommand::Destroy, id_), "destructor", process_->limits().stepTimeout);
+  if (attached_) process_->detach(id_);
+  delete this;
+  return o;
+}
+
+std::string RemoteInstance::processFault() const {
+  std::optional<WorkerFault> f = process_->fault();
+  return f ? f->signal : std::string();
+}
+
+}  // namespace relact::internal

@@ -1,0 +1,362 @@
+#include "isolation/WorkerProcess.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "isolation/WorkerProtocol.h"
+
+extern char** environ;
+
+namespace relact::internal {
+
+namespace {
+
+constexpr int kChildChannelFd = 3;
+constexpr double kSpinMicros = 60.0;
+
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", s);
+  return text;
+}
+
+}  // namespace
+
+std::string signalName(int signum) {
+  const char* abbrev = sigabbrev_np(signum);
+  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(signum);
+}
+
+WorkerProcess::WorkerProcess(const std::string& typeName, const std::string& pluginFile,
+                             World* world, WorkerLimits limits)
+    : pluginFile_(pluginFile), world_(world), limits_(std::move(limits)),
+      channel_(SharedChannel::create()) {
+  spawn(typeName);
+  service_ = std::thread([this] { serveRequests(); });
+  WireWriter hello;
+  hello.pod(WorkerCommand::Hello);
+  Robot* robot = world_ ? world_->robot() : nullptr;
+  hello.boolean(world_ != nullptr);
+  hello.boolean(robot != nullptr);
+  if (robot) hello.model(robot->model());
+  std::string answer;
+  // Loading the plugin (and, under sanitizers, the runtime) may take a while on a busy machine.
+  if (!call(hello, 0, "start", 30.0, &answer)) {
+    std::optional<WorkerFault> f = fault();
+    throw std::runtime_error("relact-worker for " + typeName + " " +
+                             (f ? f->what : std::string("did not start")));
+  }
+  WireReader in(answer.data(), answer.size());
+  Outcome started = in.outcome();
+  if (!started.ok) {
+    kill("refused to start");
+    throw std::runtime_error(started.message);
+  }
+}
+
+WorkerProcess::~WorkerProcess() {
+  if (reap()) {
+    WireWriter quit;
+    quit.pod(WorkerCommand::Quit);
+    std::string ignored;
+    call(quit, 0, "quit", 1.0, &ignored);
+    for (int i = 0; i < 200 && reap(); ++i) usleep(1000);
+    if (reap()) kill("quit");
+  }
+  stopping_.store(true);
+  service_.join();
+}
+
+void WorkerProcess::spawn(const std::string& typeName) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, channel_.fd(), kChildChannelFd);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  std::string parent = std::to_string(getpid());
+  std::vector<std::string> args = {limits_.executable, "--channel", std::to_string(kChildChannelFd),
+                                   "--plugin", pluginFile_, "--type", typeName,
+                                   "--cache", limits_.cacheDir, "--parent", parent};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int rc = posix_spawn(&pid_, limits_.executable.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0)
+    throw std::runtime_error("cannot start " + limits_.executable + ": " + std::strerror(rc));
+}
+
+bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance,
+                         const std::string& during, double timeoutSeconds, std::string* answer) {
+  if (!reap()) return false;
+  ChannelSlot& slot = channel_.layout().command;
+  if (command.bytes().size() > ChannelSlot::kCapacity) {
+    kill(during + ": a message of " + std::to_string(command.bytes().size()) +
+         " bytes does not fit the channel");
+    return false;
+  }
+  {
+    std::lock_guard<std::mutex> lock(faultMutex_);
+    during_ = during;
+    duringInstance_ = instance;
+  }
+  std::memcpy(slot.message, command.bytes().data(), command.bytes().size());
+  slot.messageSize = static_cast<std::uint32_t>(command.bytes().size());
+  const std::uint32_t seq = slot.posted.load(std::memory_order_relaxed) + 1;
+  slot.posted.store(seq, std::memory_order_release);
+  futexWake(slot.posted);
+  const double deadline = wallNow() + timeoutSeconds;
+  double nextMemoryCheck = 0.0;
+  while (true) {
+    std::uint32_t seen = slot.answered.load(std::memory_order_acquire);
+    if (seen == seq) break;
+    futexWaitChange(slot.answered, seen, kSpinMicros, 0.002);
+    if (slot.answered.load(std::memory_order_acquire) == seq) break;
+    if (!reap()) return false;
+    double now = wallNow();
+    if (now >= nextMemoryCheck) {
+      nextMemoryCheck = now + 0.005;
+      if (overMemory()) return false;
+    }
+    if (now > deadline) {
+      kill(during.substr(0, during.find(' ')) + " did not return within " +
+           seconds(timeoutSeconds) + " s");
+      return false;
+    }
+  }
+  answer->assign(slot.answer, slot.answerSize);
+  std::lock_guard<std::mutex> lock(faultMutex_);
+  during_.clear();
+  duringInstance_ = 0;
+  return true;
+}
+
+bool WorkerProcess::alive() {
+  return reap();
+}
+
+std::optional<WorkerFault> WorkerProcess::fault() const {
+  std::lock_guard<std::mutex> lock(faultMutex_);
+  return fault_;
+}
+
+std::uint32_t WorkerProcess::attach(ActivityContext* context) {
+  std::lock_guard<std::mutex> lock(contextsMutex_);
+  std::uint32_t id = nextId_++;
+  contexts_[id] = context;
+  return id;
+}
+
+void WorkerProcess::bind(std::uint32_t instance, ActivityContext* context) {
+  std::lock_guard<std::mutex> lock(contextsMutex_);
+  contexts_[instance] = context;
+}
+
+void WorkerProcess::detach(std::uint32_t instance) {
+  std::lock_guard<std::mutex> lock(contextsMutex_);
+  contexts_.erase(instance);
+}
+
+std::size_t WorkerProcess::attached() const {
+  std::lock_guard<std::mutex> lock(contextsMutex_);
+  return contexts_.size();
+}
+
+bool WorkerProcess::reap() {
+  std::lock_guard<std::mutex> lock(faultMutex_);
+  if (reaped_) return false;
+  int status = 0;
+  pid_t r = waitpid(pid_, &status, WNOHANG);
+  if (r == 0) return true;
+  reaped_ = true;
+  if (r == pid_) recordExit(status);
+  return false;
+}
+
+void WorkerProcess::recordExit(int status) {
+  WorkerFault f;
+  f.during = during_;
+  f.instance = duringInstance_;
+  if (!pendingKill_.empty()) {
+    f.signal = "SIGKILL";
+    f.what = pendingKill_;
+    f.killed = true;
+  } else if (WIFSIGNALED(status)) {
+    int sig = WTERMSIG(status);
+    f.signal = signalName(sig);
+    f.what = "the worker process died of " + f.signal + " (" + strsignal(sig) + ")";
+  } else {
+    f.signal = "exit";
+    f.what = "the worker process exited with status " + std::to_string(WEXITSTATUS(status));
+  }
+  fault_ = f;
+}
+
+void WorkerProcess::kill(const std::string& what) {
+  {
+    std::lock_guard<std::mutex> lock(faultMutex_);
+    if (reaped_) return;
+    if (pendingKill_.empty()) pendingKill_ = what;
+    ::kill(pid_, SIGKILL);
+  }
+  // SIGKILL cannot be caught: the child is gone within milliseconds.
+  while (reap()) usleep(200);
+}
+
+bool WorkerProcess::overMemory() {
+  if (limits_.memoryMb <= 0) return false;
+  std::ifstream statm("/proc/" + std::to_string(pid_) + "/statm");
+  long pages = 0, resident = 0;
+  if (!(statm >> pages >> resident)) return false;
+  double mb = static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+  if (mb <= limits_.memoryMb) return false;
+  kill("the worker process used " + std::to_string(static_cast<long>(mb)) +
+       " MB, over kernel.worker_memory_mb = " + seconds(limits_.memoryMb));
+  return true;
+}
+
+void WorkerProcess::serveRequests() {
+  ChannelSlot& slot = channel_.layout().request;
+  std::uint32_t served = 0;
+  WireWriter out;
+  double nextCheck = 0.0;
+  while (!stopping_.load()) {
+    futexWaitChange(slot.posted, served, 0.0, 0.01);
+    std::uint32_t posted = slot.posted.load(std::memory_order_acquire);
+    if (posted == served) {
+      double now = wallNow();
+      if (now >= nextCheck) {  // a worker thread may crash or grow between the kernel's calls
+        nextCheck = now + 0.01;
+        if (reap()) overMemory();
+      }
+      continue;
+    }
+    out.clear();
+    try {
+      WireReader in(slot.message, slot.messageSize);
+      answer(in, out);
+    } catch (const std::exception& e) {
+      out.clear();
+      out.string(e.what());
+    }
+    std::memcpy(slot.answer, out.bytes().data(), std::min(out.bytes().size(), slot.kCapacity));
+    slot.answerSize = static_cast<std::uint32_t>(std::min(out.bytes().size(), slot.kCapacity));
+    served = posted;
+    slot.answered.store(served, std::memory_order_release);
+    futexWake(slot.answered);
+  }
+}
+
+void WorkerProcess::answer(WireReader& in, WireWriter& out) {
+  auto request = in.pod<WorkerRequest>();
+  Robot* robot = world_ ? world_->robot() : nullptr;
+  switch (request) {
+    case WorkerRequest::RobotState:
+      out.robotState(robot ? robot->state() : RobotState{});
+      return;
+    case WorkerRequest::SetReference: {
+      Eigen::VectorXd q = in.vector();
+      Eigen::VectorXd qdot = in.vector();
+      if (robot) robot->setReference(q, qdot);
+      return;
+    }
+    case WorkerRequest::Reference: {
+      auto ref = robot ? robot->reference() : std::pair<Eigen::VectorXd, Eigen::VectorXd>{};
+      out.vector(ref.first);
+      out.vector(ref.second);
+      return;
+    }
+    case WorkerRequest::WorldTime:
+      out.pod(world_ ? world_->time() : 0.0);
+      return;
+    case WorkerRequest::Objects:
+      out.objects(world_ ? world_->objects() : std::vector<ObjectInfo>{});
+      return;
+    case WorkerRequest::Object: {
+      std::optional<ObjectInfo> o = world_ ? world_->object(in.string()) : std::nullopt;
+      out.boolean(o.has_value());
+      if (o) out.object(*o);
+      return;
+    }
+    case WorkerRequest::Contacts:
+      out.contacts(world_ ? world_->contacts() : std::vector<ContactInfo>{});
+      return;
+    default:
+      break;
+  }
+  auto id = in.pod<std::uint32_t>();
+  // Held while the context is used: detach() waits for a request in flight.
+  std::lock_guard<std::mutex> lock(contextsMutex_);
+  auto it = contexts_.find(id);
+  ActivityContext* context = it == contexts_.end() ? nullptr : it->second;
+  // (An unbound instance is one whose constructor runs: it has no context yet, as in process.)
+  const std::string gone = "the activity has been removed";
+  switch (request) {
+    case WorkerRequest::ApplyFact: {
+      std::string text = in.string();
+      out.string(context ? context->applyFact(text) : std::string());
+      return;
+    }
+    case WorkerRequest::Truth: {
+      std::string text = in.string();
+      std::string error;
+      int t = context ? context->truth(text, &error) : -1;
+      if (!context) error = "isTrue: " + gone;
+      out.pod<std::int32_t>(t);
+      out.string(error);
+      return;
+    }
+    case WorkerRequest::Query: {
+      std::string pattern = in.string();
+      std::string error;
+      std::vector<std::string> facts;
+      if (context)
+        facts = context->query(pattern, &error);
+      else
+        error = "query: " + gone;
+      out.strings(facts);
+      out.string(error);
+      return;
+    }
+    case WorkerRequest::SetState: {
+      auto statenum = in.pod<std::int32_t>();
+      std::string message = in.string();
+      if (context) context->setState(statenum, message);
+      return;
+    }
+    case WorkerRequest::Log: {
+      auto level = in.pod<LogLevel>();
+      std::string message = in.string();
+      if (context) context->log(level, message);
+      return;
+    }
+    case WorkerRequest::Time:
+      out.pod(context ? context->time() : 0.0);
+      return;
+    case WorkerRequest::ResolvePath: {
+      std::string path = in.string();
+      bool output = in.boolean();
+      out.string(context ? context->resolvePath(path, output) : path);
+      return;
+    }
+    default:
+      throw std::runtime_error("relact-worker: unknown request " +
+                               std::to_string(static_cast<int>(request)));
+  }
+}
+
+}  // namespace relact::internal

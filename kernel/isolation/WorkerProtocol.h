@@ -1,0 +1,44 @@
+#pragma once
+// What the kernel asks a relact-worker (commands) and what the worker's activities ask the
+// kernel (requests). Every message starts with its code; an instance id follows where it names
+// one activity.
+#include <cstdint>
+
+namespace relact::internal {
+
+enum class WorkerCommand : std::uint8_t {
+  Hello,          ///< world description (has world, has robot, the kinematic model)
+  Create,         ///< id → Outcome
+  Configure,      ///< id, fact, symbols, params → Outcome
+  Start,          ///< id → Outcome
+  Step,           ///< id, dt → Outcome
+  Interrupt,      ///< id, signum → Outcome
+  StopWorker,     ///< id, timeout → bool
+  WorkerRunning,  ///< id → bool
+  Destroy,        ///< id → Outcome
+  SetStatenum,    ///< id, statenum: the state the kernel set (RUNNING after configure)
+  Quit,
+};
+
+/// Every answer to Create/Configure/Start/Step/Interrupt/Destroy ends with the instance's
+/// worker status, so the kernel need not ask for it.
+enum WorkerStatus : std::uint8_t { kWorkerRunning = 1, kWorkerFailed = 2 };
+
+enum class WorkerRequest : std::uint8_t {
+  ApplyFact,     ///< id, text → error
+  Truth,         ///< id, text → int, error
+  Query,         ///< id, pattern → facts, error
+  SetState,      ///< id, statenum, message
+  Log,           ///< id, level, message
+  ResolvePath,   ///< id, path, output → path
+  Time,          ///< id → kernel seconds
+  RobotState,    ///< → RobotState
+  SetReference,  ///< q, qdot
+  Reference,     ///< → q, qdot
+  WorldTime,     ///< → seconds
+  Objects,       ///< → objects
+  Object,        ///< name → found, object
+  Contacts,      ///< → contacts
+};
+
+}  // namespace relact::internal
