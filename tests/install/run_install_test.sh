@@ -31,6 +31,10 @@ grep -q "^Greeter .*$work/plugin-build/Greeter.so" "$work/plugins.txt"
 "$prefix/bin/relact" run "$work/plugin-src/greet.yaml" --plugin-path "$work/plugin-build" \
   --final-state "$work/final.txt"
 grep -qx "(greeted relact)" "$work/final.txt"
+# The same with the external plugin in the installed relact-worker (docs/isolation.md).
+"$prefix/bin/relact" run "$work/plugin-src/greet.yaml" --plugin-path "$work/plugin-build" \
+  --isolate-all --final-state "$work/final-isolated.txt"
+grep -qx "(greeted relact)" "$work/final-isolated.txt"
 ctest --test-dir "$work/plugin-build" --output-on-failure
 
 # 2. The documented template commands, with the installed relact first on PATH.
