@@ -1,6 +1,7 @@
 #include "isolation/SharedChannel.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <linux/futex.h>
 #include <sys/mman.h>
 #include <sys/syscall.h>
@@ -75,9 +76,19 @@ void futexWake(std::atomic<std::uint32_t>& word) {
           nullptr, 0);
 }
 
+bool spinningHelps() {
+  // With one CPU the other side cannot run while this one spins: block at once instead.
+  static const bool helps = [] {
+    cpu_set_t set;
+    return sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 1;
+  }();
+  return helps;
+}
+
 bool futexWaitChange(std::atomic<std::uint32_t>& word, std::uint32_t seen, double spinMicros,
                      double timeoutSeconds) {
   using Clock = std::chrono::steady_clock;
+  if (!spinningHelps()) spinMicros = 0;
   const auto start = Clock::now();
   const auto spinUntil = start + std::chrono::duration<double, std::micro>(spinMicros);
   while (word.load(std::memory_order_acquire) == seen) {

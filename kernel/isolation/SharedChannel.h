@@ -52,8 +52,9 @@ class SharedChannel {
 
 /// Wakes every process waiting on `word`.
 void futexWake(std::atomic<std::uint32_t>& word);
-/// Waits until `word` differs from `seen`: spins about spinMicros, then sleeps up to
-/// timeoutSeconds (less when woken). True when it changed.
+/// Waits until `word` differs from `seen`: spins about spinMicros (only when this process may
+/// use more than one CPU), then sleeps up to timeoutSeconds (less when woken). True when it
+/// changed.
 bool futexWaitChange(std::atomic<std::uint32_t>& word, std::uint32_t seen, double spinMicros,
                      double timeoutSeconds);
 
