@@ -24,6 +24,14 @@ std::map<std::string, std::string> parseArguments(int argc, char** argv) {
 
 }  // namespace
 
+// In a sanitizer build a fatal signal must still end the worker by that very signal (the kernel
+// reports which one), not by the sanitizer's report and exit code.
+#define RELACT_WORKER_SANITIZER_OPTIONS \
+  "handle_segv=0:handle_sigbus=0:handle_sigfpe=0:handle_sigill=0:handle_abort=0"
+extern "C" const char* __tsan_default_options() { return RELACT_WORKER_SANITIZER_OPTIONS; }
+extern "C" const char* __asan_default_options() { return RELACT_WORKER_SANITIZER_OPTIONS; }
+extern "C" const char* __ubsan_default_options() { return RELACT_WORKER_SANITIZER_OPTIONS; }
+
 int main(int argc, char** argv) {
   using namespace relact::internal;
   std::map<std::string, std::string> args = parseArguments(argc, argv);

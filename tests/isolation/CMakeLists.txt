@@ -12,7 +12,7 @@ target_compile_definitions(isolation_tests PRIVATE
   TIMER_PLUGIN="$<TARGET_FILE:Timer>"
   RELACT_BINARY="$<TARGET_FILE:relact>"
   SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(isolation_tests Faulty Timer relact relact-worker)
+add_dependencies(isolation_tests Faulty Timer KOMO runTrajectory relact relact-worker)
 add_test(NAME isolation COMMAND isolation_tests)
 
 # Every bundled plugin's suite a second time with its activities in relact-worker processes

@@ -56,3 +56,23 @@ TEST_CASE("relact run --isolate TYPE: a crash in that type is a fact, the run go
   CHECK(all.exitCode == 0);
   fs::remove_all(dir);
 }
+
+TEST_CASE("Lockstep stays deterministic: the obstacle variant's event log is the same isolated") {
+  fs::path dir = freshDir("isolated-determinism");
+  const std::string scenario = std::string(SOURCE_DIR) + "/configs/experiment/obstacle.yaml";
+  std::string logs[2];
+  for (int isolated = 0; isolated < 2; ++isolated) {
+    fs::path out = dir / (isolated ? "isolated" : "in-process");
+    fs::create_directories(out);
+    std::vector<std::string> args = {"run", scenario, "--out", out.string(), "--events",
+                                     (out / "events.jsonl").string(), "--quiet"};
+    if (isolated) args.push_back("--isolate-all");
+    auto r = runRelact(args);
+    INFO(r.err);
+    CHECK(r.exitCode == 0);
+    logs[isolated] = readFile((out / "events.jsonl").string());
+  }
+  CHECK(logs[0].find("(moveerr runTrajectory)") != std::string::npos);
+  CHECK(logs[0] == logs[1]);
+  fs::remove_all(dir);
+}
