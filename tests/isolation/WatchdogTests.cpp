@@ -16,7 +16,16 @@ using relact::test::readFile;
 using relact::test::Subprocess;
 using relact::test::waitForText;
 
-TEST_CASE("A hung step does not block Ctrl+C: the second one writes the final state, exits 130") {
+#ifdef __SANITIZE_THREAD__
+// ThreadSanitizer delivers an asynchronous signal only when the receiving thread next enters the
+// C library, which a step spinning in plain code never does: the kernel never hears the Ctrl+C.
+constexpr bool kSignalsReachASpinningThread = false;
+#else
+constexpr bool kSignalsReachASpinningThread = true;
+#endif
+
+TEST_CASE("A hung step does not block Ctrl+C: the second one writes the final state, exits 130" *
+          doctest::skip(!kSignalsReachASpinningThread)) {
   fs::path dir = fs::temp_directory_path() / ("relact-watchdog-" + std::to_string(getpid()));
   fs::create_directories(dir);
   fs::path scenario = dir / "hang.yaml";
