@@ -21,6 +21,8 @@ const char* kUsage =
     "                           [--hide PATTERN]... [--show PATTERN]...\n"
     "                                          (leave matching changes out of the timeline,\n"
     "                                           e.g. --hide '(pose _)'; --show: print anyway)\n"
+    "                           [--isolate TYPE]... [--isolate-all]   (run activity types in\n"
+    "                                           worker processes: docs/isolation.md)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
     "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
@@ -45,8 +47,8 @@ int main(int argc, char** argv) {
     CommandLine cl = parseCommandLine(
         argc, argv,
         {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir", "hide", "show",
-         "solver", "episodes", "seed", "budget-ms", "rollouts"},
-        {"quiet", "threaded", "no-watch", "trace", "json"});
+         "solver", "episodes", "seed", "budget-ms", "rollouts", "isolate"},
+        {"quiet", "threaded", "no-watch", "trace", "json", "isolate-all"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);
     if (cl.command == "plugins") return pluginsCommand(cl);
