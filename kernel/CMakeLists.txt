@@ -3,7 +3,7 @@
 add_library(relact_common INTERFACE)
 target_include_directories(relact_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-foreach(part relational world core cli)
+foreach(part relational world record core cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

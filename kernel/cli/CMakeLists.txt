@@ -4,6 +4,9 @@ pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 add_executable(relact main.cpp Commands.cpp CommandLine.cpp NewActivityCommand.cpp
   ScenarioOptions.cpp
   ShellCommand.cpp ShellInterpreter.cpp ShellOutput.cpp ShellPipeReader.cpp ShellReadline.cpp
-  ShellScenarioWatch.cpp ShellSession.cpp ShellTimelineFilter.cpp)
+  ShellScenarioWatch.cpp ShellSession.cpp ShellTimelineFilter.cpp
+  RecordOption.cpp ReplayCommand.cpp ViewCommand.cpp HttpServer.cpp RecordingFeed.cpp)
 target_link_libraries(relact PRIVATE relact::kernel PkgConfig::READLINE)
+# relact view serves the page from the source tree unless installed (share/relact/viewer).
+target_compile_definitions(relact PRIVATE RELACT_VIEWER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/viewer")
 install(TARGETS relact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

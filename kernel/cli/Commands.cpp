@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "cli/RecordOption.h"
 #include "cli/ScenarioOptions.h"
 #include "common/InputError.h"
 #include "core/EventLog.h"
@@ -75,11 +76,13 @@ int runCommand(const CommandLine& cl) {
       if (events) events->write(e);
       if (!quiet) printTimelineLine(stdout, e);
     });
+    std::unique_ptr<KernelRecorder> recorder = recorderFor(cl, kernel, options.outputDir);
     installInterruptHandler(kernel);
     kernel.load(scenario);
     RunResult result = kernel.run(scenario.kernel.timeout);
     if (cl.has("final-state")) writeFinalState(cl.value("final-state"), kernel.facts());
     kernel.shutdown();
+    if (recorder) recorder->finish();
     g_kernel = nullptr;
     std::fprintf(stderr, "relact: %s: %s (t = %.3f s)\n", toString(result.outcome),
                  result.reason.c_str(), result.time);

@@ -147,6 +147,7 @@ void Kernel::tick() {
   stepActivities();
   settle();
   retryZombies();
+  for (const auto& listener : tickListeners_) listener();
 }
 
 void Kernel::advanceClock() {

@@ -71,6 +71,10 @@ class Kernel {
   World* world();
 
   void addListener(FactListener listener) { listeners_.push_back(std::move(listener)); }
+  /// Called at the end of every tick on the kernel thread (the recorder samples the world).
+  void addTickListener(std::function<void()> listener) {
+    tickListeners_.push_back(std::move(listener));
+  }
 
   /// Adds a fact (or removes it with a trailing '!'), as a shell or script does; takes effect
   /// at the next tick. Throws InputError on a malformed fact. Safe from any thread.
@@ -163,6 +167,7 @@ class Kernel {
   std::atomic<std::uint64_t> reloads_{0};
   std::map<std::string, double> restarting_;  ///< activity key → wall deadline for its worker
   std::vector<FactListener> listeners_;
+  std::vector<std::function<void()>> tickListeners_;
   std::vector<bool> eventFired_;
   std::vector<double> eventArmedAt_;
   std::atomic<double> time_{0.0};

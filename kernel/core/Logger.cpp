@@ -15,8 +15,9 @@ const char* levelName(LogLevel level) {
 }  // namespace
 
 void Logger::log(LogLevel level, const std::string& who, const std::string& message) {
-  if (level < minimum_ || (!out_ && !sink_)) return;
+  if (level < minimum_ || (!out_ && !sink_ && observers_.empty())) return;
   double t = time_ ? time_() : 0.0;
+  for (const Observer& observer : observers_) observer(t, level, who, message);
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "[%9.3f] %-7s ", t, levelName(level));
   std::string line = stamp + who + ": " + message;

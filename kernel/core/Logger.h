@@ -4,6 +4,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "relact/ActivityContext.h"
 
@@ -18,6 +19,10 @@ class Logger {
   void setStream(std::FILE* out) { out_ = out; }
   /// Also hands every line to sink (tests, the shell).
   void setSink(Sink sink) { sink_ = std::move(sink); }
+  /// Called with every message that passes the level, from the logging thread (the recorder).
+  using Observer = std::function<void(double t, LogLevel, const std::string& who,
+                                      const std::string& message)>;
+  void addObserver(Observer observer) { observers_.push_back(std::move(observer)); }
   void setMinimumLevel(LogLevel level) { minimum_ = level; }
   void log(LogLevel level, const std::string& who, const std::string& message);
   void info(const std::string& who, const std::string& m) { log(LogLevel::Info, who, m); }
@@ -28,6 +33,7 @@ class Logger {
   TimeSource time_;
   std::FILE* out_ = stderr;
   Sink sink_;
+  std::vector<Observer> observers_;
   LogLevel minimum_ = LogLevel::Info;
   std::mutex mutex_;
 };
