@@ -273,11 +273,13 @@ function followStream(from) {
   let queue = Promise.resolve();
   source.onmessage = (e) => {
     const message = JSON.parse(e.data);
+    ++window.relactViewer.streamed;
     queue = queue.then(() => ingest([message])).then(() => { if (!ui.playing && !ui.follow) render(); });
   };
   source.addEventListener('end', () => {
     source.close();
     queue.then(() => {
+      if (ui.follow) ui.time = timeline.end;
       ui.follow = false;
       $('status').textContent = 'run finished';
       window.relactViewer.liveDone = true;
@@ -297,8 +299,9 @@ async function start() {
   if (recording.live && !recording.done) {
     ui.follow = true;
     followStream(recording.messages.length);
-  } else {
-    window.relactViewer.liveDone = recording.live;
+  } else if (recording.live) {
+    ui.time = timeline.end;  // a live run that has ended already: show where it ended
+    window.relactViewer.liveDone = true;
   }
   render();
   window.relactViewer.ready = true;
@@ -309,6 +312,7 @@ async function start() {
 window.relactViewer = {
   ready: false,
   liveDone: false,
+  streamed: 0,
   timeline,
   seek: (t) => { ui.playing = false; ui.follow = false; seek(t); renderer.render(scene3d, camera); },
   time: () => ui.time,
@@ -316,6 +320,34 @@ window.relactViewer = {
   linkNames: () => (robot ? [...robot.links.keys()] : []),
   sceneObjectNames: () => { const names = []; scene3d.traverse((o) => o.name && names.push(o.name)); return names; },
   framePosition: (name) => (robot ? robot.framePosition(name) : null),
+  jointsAt: (t) => { const j = timeline.jointsAt(t); return j ? j.q : null; },
+  meshCounts: () => {
+    const counts = { stl: 0, approximated: 0 };
+    if (robot) robot.root.traverse((o) => {
+      if (o.isMesh && o.userData.approximated) ++counts.approximated;
+      else if (o.isMesh && o.userData.stl) ++counts.stl;
+    });
+    return counts;
+  },
+  /** Share of canvas pixels that differ from the background, and how many colours it has. */
+  canvasContent: async () => {
+    renderer.render(scene3d, camera);
+    const source = renderer.domElement;
+    const probe = document.createElement('canvas');
+    probe.width = source.width; probe.height = source.height;
+    const ctx = probe.getContext('2d');
+    ctx.drawImage(source, 0, 0);
+    const px = ctx.getImageData(0, 0, probe.width, probe.height).data;
+    const bg = scene3d.background;
+    const [r0, g0, b0] = [bg.r, bg.g, bg.b].map((c) => Math.round(c * 255));
+    let differing = 0;
+    const colours = new Set();
+    for (let i = 0; i < px.length; i += 4) {
+      if (Math.abs(px[i] - r0) + Math.abs(px[i + 1] - g0) + Math.abs(px[i + 2] - b0) > 24) ++differing;
+      if (i % 64 === 0) colours.add((px[i] >> 4) << 8 | (px[i + 1] >> 4) << 4 | (px[i + 2] >> 4));
+    }
+    return { share: differing / (px.length / 4), colours: colours.size };
+  },
   frameNames: () => (robot ? [...robot.frames.keys()] : []),
 };
 

@@ -108,6 +108,7 @@ export class RobotModel {
           geometry.computeVertexNormals();
           mesh = new THREE.Mesh(geometry, this.material);
           mesh.scale.fromArray(s.geometry.scale);
+          mesh.userData.stl = s.geometry.filename;
         } else {
           mesh = shapeMesh(s.geometry, this.material);
         }
