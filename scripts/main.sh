@@ -9,5 +9,9 @@ scenario="${1:-$here/configs/experiment/normal.yaml}"
 out="$build/out/$(basename "$scenario" .yaml)"
 mkdir -p "$out"
 echo "relact main job: $scenario (events in $out/events.jsonl)" >&2
-exec "$build/bin/relact" run "$scenario" --out "$out" --events "$out/events.jsonl" \
-  --final-state "$out/final-state.txt"
+status=0
+"$build/bin/relact" run "$scenario" --out "$out" --events "$out/events.jsonl" \
+  --final-state "$out/final-state.txt" || status=$?
+echo "relact main job: the run is recorded in $out/run.mcap; watch it in a browser with:"
+echo "  $build/bin/relact view $out/run.mcap"
+exit "$status"

@@ -8,7 +8,8 @@ build="${1:-$here/build}"
 packages=(cmake g++ make pkg-config ccache
   libeigen3-dev libsimbody-dev liburdfdom-dev libyaml-cpp-dev
   libboost-dev libboost-filesystem-dev doctest-dev libbenchmark-dev
-  clips coinor-libipopt-dev libreadline-dev pybind11-dev python3-dev)
+  clips coinor-libipopt-dev libreadline-dev pybind11-dev python3-dev
+  nlohmann-json3-dev chromium nodejs)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -20,6 +21,20 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && sudo="sudo"
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# The viewer's JavaScript (three.js; puppeteer-core and @mcap/core for its tests) from the
+# lockfile; puppeteer-core drives Debian's chromium and never downloads a browser. Debian's
+# nodejs comes without npm (a Node.js from elsewhere brings its own).
+if ! command -v npm >/dev/null; then
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends npm || true
+fi
+if command -v npm >/dev/null; then
+  (cd "$here/viewer" && npm ci --no-audit --no-fund --loglevel=error)
+else
+  echo "relact setup: npm not found: relact view has no three.js and the viewer tests skip"
 fi
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${RELACT_CMAKE_ARGS:-}

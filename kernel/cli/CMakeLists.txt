@@ -10,3 +10,11 @@ target_link_libraries(relact PRIVATE relact::kernel PkgConfig::READLINE)
 # relact view serves the page from the source tree unless installed (share/relact/viewer).
 target_compile_definitions(relact PRIVATE RELACT_VIEWER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/viewer")
 install(TARGETS relact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The viewer page and three.js (when `npm ci` ran in viewer/) for the installed relact view.
+install(FILES ${PROJECT_SOURCE_DIR}/viewer/index.html DESTINATION ${CMAKE_INSTALL_DATADIR}/relact/viewer)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/viewer/src DESTINATION ${CMAKE_INSTALL_DATADIR}/relact/viewer)
+if(EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_modules/three)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/build
+                    ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/examples
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/relact/viewer/node_modules/three)
+endif()

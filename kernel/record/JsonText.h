@@ -1,5 +1,6 @@
 #pragma once
 // Appending JSON text by hand: the recorder writes a message per tick and must stay cheap.
+#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -27,15 +28,15 @@ inline void appendString(std::string& out, const std::string& s) {
   out.push_back('"');
 }
 
-/// Shortest text that reads back as the same double (%.17g); JSON has no NaN: null.
+/// The shortest text that reads back as the same double; JSON has no NaN or infinity: null.
 inline void appendNumber(std::string& out, double v) {
   if (v != v || v - v != 0) {
     out += "null";
     return;
   }
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  out += buf;
+  auto result = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, result.ptr);
 }
 
 template <typename Vector>

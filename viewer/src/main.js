@@ -20,7 +20,7 @@ const scene3d = new THREE.Scene();
 scene3d.background = new THREE.Color(0x1c1f26);
 const camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
 camera.up.set(0, 0, 1);
-camera.position.set(1.6, -1.4, 1.1);
+camera.position.set(1.5, -1.25, 0.95);
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.target.set(0.3, 0, 0.35);
 controls.update();
@@ -38,7 +38,7 @@ function resize() {
   camera.aspect = Math.max(1, box.width) / Math.max(1, box.height);
   camera.updateProjectionMatrix();
 }
-window.addEventListener('resize', resize);
+new ResizeObserver(resize).observe($('view3d'));  // the lanes below grow as activities appear
 
 function objectMaterial(o) {
   return new THREE.MeshStandardMaterial({ color: o.fixed ? 0x8b6f47 : 0xe0533b, roughness: 0.7,
@@ -161,6 +161,17 @@ function renderLanes() {
     row.append(name, track);
     return row;
   }));
+}
+
+function renderLegend() {
+  const legend = document.createElement('div');
+  legend.id = 'legend';
+  for (const state of [...STATES, 'user']) {
+    const swatch = document.createElement('span');
+    swatch.className = 'legend state-' + state;
+    legend.append(swatch, state === 'user' ? 's<N>' : state);
+  }
+  $('lanes-box').prepend(legend);
 }
 
 function placeLaneCursors(t) {
@@ -289,13 +300,14 @@ function followStream(from) {
 }
 
 async function start() {
+  renderLegend();
   resize();
   const response = await fetch('/api/recording');
   const recording = await response.json();
   ui.live = recording.live;
   recording.attachments.forEach((a) => ui.attachments.add(a));
   await ingest(recording.messages);
-  $('status').textContent = recording.live ? (recording.done ? 'run finished' : 'live') : recording.source;
+  $('status').textContent = recording.live ? (recording.done ? 'run finished' : 'live') : recording.source.split('/').pop();
   if (recording.live && !recording.done) {
     ui.follow = true;
     followStream(recording.messages.length);

@@ -101,16 +101,17 @@ export class RobotModel {
       let drawn = 0;
       for (const s of shapes) {
         let mesh = null;
+        const material = this.materialFor(s.rgba);
         if (s.geometry.type === 'mesh') {
           const data = await meshData(s.geometry.filename);
           if (!data) continue;
           const geometry = loader.parse(data);
           geometry.computeVertexNormals();
-          mesh = new THREE.Mesh(geometry, this.material);
+          mesh = new THREE.Mesh(geometry, material);
           mesh.scale.fromArray(s.geometry.scale);
           mesh.userData.stl = s.geometry.filename;
         } else {
-          mesh = shapeMesh(s.geometry, this.material);
+          mesh = shapeMesh(s.geometry, material);
         }
         if (!mesh) continue;
         const holder = new THREE.Group();
@@ -121,6 +122,19 @@ export class RobotModel {
       }
       if (drawn === 0) this.approximate(link.name, group);
     }
+  }
+
+  /** The URDF's colour, lifted a little so that dark greys stay visible on the dark page. */
+  materialFor(rgba) {
+    if (!rgba) return this.material;
+    const key = rgba.join();
+    this.materials = this.materials || new Map();
+    if (!this.materials.has(key)) {
+      const c = new THREE.Color(rgba[0], rgba[1], rgba[2]);
+      c.lerp(new THREE.Color(1, 1, 1), 0.25);
+      this.materials.set(key, new THREE.MeshStandardMaterial({ color: c, metalness: 0.2, roughness: 0.6 }));
+    }
+    return this.materials.get(key);
   }
 
   /** Capsules from the link's origin to each child joint's origin (a leaf: a small sphere). */

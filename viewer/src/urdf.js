@@ -28,9 +28,18 @@ function geometry(element) {
   }
 }
 
-function shapes(link, tag) {
+/** rgba of a <material>: its own <color>, else the robot-level material of that name. */
+function colour(element, named) {
+  const m = element && [...element.children].find((c) => c.tagName === 'material');
+  if (!m) return null;
+  const c = [...m.children].find((x) => x.tagName === 'color');
+  if (c) return numbers(c.getAttribute('rgba'), [0.7, 0.7, 0.7, 1]);
+  return named.get(m.getAttribute('name')) || null;
+}
+
+function shapes(link, tag, named) {
   return [...link.children].filter((c) => c.tagName === tag)
-    .map((e) => ({ origin: origin(e), geometry: geometry(e) }))
+    .map((e) => ({ origin: origin(e), geometry: geometry(e), rgba: colour(e, named) }))
     .filter((s) => s.geometry);
 }
 
@@ -38,10 +47,15 @@ export function parseUrdf(text) {
   const doc = new DOMParser().parseFromString(text, 'application/xml');
   const robot = doc.querySelector('robot');
   if (!robot) throw new Error('the scene\'s URDF has no <robot> element');
+  const named = new Map();
+  for (const m of [...robot.children].filter((c) => c.tagName === 'material')) {
+    const c = [...m.children].find((x) => x.tagName === 'color');
+    if (c) named.set(m.getAttribute('name'), numbers(c.getAttribute('rgba'), [0.7, 0.7, 0.7, 1]));
+  }
   const links = [...robot.children].filter((c) => c.tagName === 'link').map((l) => ({
     name: l.getAttribute('name'),
-    visuals: shapes(l, 'visual'),
-    collisions: shapes(l, 'collision'),
+    visuals: shapes(l, 'visual', named),
+    collisions: shapes(l, 'collision', named),
   }));
   const joints = [...robot.children].filter((c) => c.tagName === 'joint').map((j) => {
     const child = (tag) => [...j.children].find((c) => c.tagName === tag);

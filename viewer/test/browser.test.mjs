@@ -161,20 +161,20 @@ async function checkMeshes() {
   }
   for (const [folder, meshes] of [['kuka_iiwa_meshes', true], ['kuka_iiwa', false]]) {
     const dir = path.join(work, folder);
-    fs.mkdirSync(dir, { recursive: true });
+    fs.cpSync(path.join(robots, folder), path.join(dir, 'robot'), { recursive: true });
     const scenario = path.join(dir, 'reach.yaml');
     fs.writeFileSync(scenario, [
       `name: ${folder}_joint_move`,
       'world:',
       '  robot:',
-      `    urdf: ${path.join(robots, folder, 'model.urdf')}`,
+      '    urdf: robot/model.urdf',
       '    q0: [0, 0.3, 0, -1.2, 0, 0.8, 0]',
       '    frames: { endeff: { link: lbr_iiwa_link_7, pos: [0, 0, 0.05] } }',
       '  objects:',
       '    - { name: table, shape: box, size: [0.6, 0.8, 0.05], pos: [0.75, 0, 0.3], fixed: true }',
       '    - { name: objA, shape: sphere, radius: 0.04, pos: [0.65, 0.2, 0.365] }',
       'kernel: { rate_hz: 100, clock: lockstep, timeout: 10 }',
-      "facts: ['(Control qItself){ target=[0.4, 0.7, 0, -1.0, 0, 1.2, 0] }']",
+      "facts: ['(Control qItself){ target=[0.4, 0.7, 0, -1.0, 0, 1.2, 0] }', '(Timer){ duration=0.8 }']",
       'goal: "(conv Control qItself)"', ''].join('\n'));
     const run = recordRun(relact, scenario, path.join(dir, 'out'));
     const viewer = await startViewer(relact, [run.mcap]);
