@@ -20,6 +20,13 @@ const opts = options();
 const relact = path.resolve(opts.relact), source = path.resolve(opts.source), robots = opts.robots && path.resolve(opts.robots);
 const screenshotArg = process.argv.indexOf('--screenshot');
 const screenshotFile = screenshotArg > 0 ? process.argv[screenshotArg + 1] : null;
+const partsArg = process.argv.indexOf('--parts');
+const parts = (partsArg > 0 ? process.argv[partsArg + 1] : 'recorded,meshes,live').split(',');
+if (parts.includes('meshes') && (!robots || !fs.existsSync(path.join(robots, 'kuka_iiwa_meshes/model.urdf')))) {
+  if (parts.length === 1) skip(`the third-party robots folder (${robots}) is absent`);
+  parts.splice(parts.indexOf('meshes'), 1);
+  console.log('mesh checks left out: the third-party robots folder is absent');
+}
 const work = tempDir('relact-browser-');
 
 const browser = await puppeteer.launch({
@@ -155,10 +162,6 @@ async function checkRecordedRun() {
 }
 
 async function checkMeshes() {
-  if (!robots || !fs.existsSync(path.join(robots, 'kuka_iiwa_meshes/model.urdf'))) {
-    console.log('mesh checks skipped: the third-party robots folder is absent');
-    return;
-  }
   for (const [folder, meshes] of [['kuka_iiwa_meshes', true], ['kuka_iiwa', false]]) {
     const dir = path.join(work, folder);
     fs.cpSync(path.join(robots, folder), path.join(dir, 'robot'), { recursive: true });
@@ -236,9 +239,9 @@ async function checkLive() {
 }
 
 try {
-  await checkRecordedRun();
-  await checkMeshes();
-  await checkLive();
+  if (parts.includes('recorded')) await checkRecordedRun();
+  if (parts.includes('meshes')) await checkMeshes();
+  if (parts.includes('live')) await checkLive();
 } finally {
   await browser.close();
   fs.rmSync(work, { recursive: true, force: true });
