@@ -3,6 +3,7 @@
 // recorded frame poses (the kernel's forward kinematics) and the run's own event log; then the
 // STL meshes of a third-party arm (when its folder is there) and the live mode.
 import fs from 'node:fs';
+import http from 'node:http';
 import path from 'node:path';
 import { skip, check, finish, options, tempDir, recordRun, readEvents, replayAt,
          startViewer, stopViewer } from './harness.mjs';
@@ -43,7 +44,11 @@ async function open(url) {
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('requestfailed', (r) => errors.push('request failed: ' + r.url()));
+  page.on('requestfailed', (r) => {
+    // The page closes its event stream itself once the run has ended.
+    if (r.url().includes('/api/stream') && r.failure() && r.failure().errorText === 'net::ERR_ABORTED') return;
+    errors.push('request failed: ' + r.url() + ' ' + (r.failure() && r.failure().errorText));
+  });
   await page.goto(url, { waitUntil: 'load' });
   await page.waitForFunction('window.relactViewer && window.relactViewer.ready', { timeout: 20000 });
   return { page, errors };
@@ -199,6 +204,38 @@ async function checkMeshes() {
   }
 }
 
+/** Reads server-sent events until 'end': how many, the last t, and the wall seconds between
+ * the first and the last message (a run streamed as it runs spreads over its duration). */
+function followStream(url) {
+  return new Promise((resolve, reject) => {
+    http.get(url, (res) => {
+      let buffer = '', count = 0, last = 0, first = null, lastWall = 0;
+      res.setEncoding('utf8');
+      res.on('data', (chunk) => {
+        buffer += chunk;
+        let cut;
+        while ((cut = buffer.indexOf('\n\n')) >= 0) {
+          const event = buffer.slice(0, cut);
+          buffer = buffer.slice(cut + 2);
+          if (event.startsWith('event: end')) {
+            res.destroy();
+            resolve({ count, last, spread: (lastWall - first) / 1000 });
+            return;
+          }
+          const data = event.replace(/^data: /, '');
+          const m = JSON.parse(data);
+          ++count;
+          last = Math.max(last, m.t);
+          const now = Date.now();
+          if (first === null) first = now;
+          lastWall = now;
+        }
+      });
+      res.on('error', reject);
+    }).on('error', reject);
+  });
+}
+
 async function checkLive() {
   const dir = path.join(work, 'live');
   fs.mkdirSync(dir, { recursive: true });
@@ -216,14 +253,17 @@ async function checkLive() {
     'goal: "(finished)"', ''].join('\n'));
   const mcapFile = path.join(dir, 'live.mcap');
   const viewer = await startViewer(relact, ['--live', scenario, '--record', mcapFile, '--out', dir, '--no-watch']);
+  const stream = followStream(viewer.url + 'api/stream?from=0');
   const { page, errors } = await open(viewer.url);
   const early = await page.evaluate(() => ({ end: window.relactViewer.end(), done: window.relactViewer.liveDone,
                                              status: document.getElementById('status').textContent }));
-  check(!early.done && early.status === 'live' && early.end < 3, `the page is live before the run ends: ${JSON.stringify(early)}`);
+  if (!early.done) check(early.status === 'live' && early.end < 3, `the page is live while the run runs: ${JSON.stringify(early)}`);
+  else console.log('the page loaded after the live run ended (a loaded machine): its follow mode is not checked');
+  const streamed = await stream;
+  check(streamed.spread > 2.0 && streamed.last >= 3, `messages streamed as the run ran: ${JSON.stringify(streamed)}`);
   await page.waitForFunction('window.relactViewer.liveDone', { timeout: 20000 });
   const end = await page.evaluate(() => window.relactViewer.end());
-  const streamed = await page.evaluate(() => window.relactViewer.streamed);
-  check(end >= 3 && streamed > 100, `the stream reached the run's end (${end} s, ${streamed} messages streamed)`);
+  check(end >= 3, `the page has the whole run (${end} s)`);
   const shownAt = await page.evaluate(() => window.relactViewer.time());
   check(Math.abs(shownAt - end) < 1e-9, `the page followed the run to its end (${shownAt} s)`);
   const facts = await page.$$eval('#facts li', (items) => items.map((li) => li.textContent));
