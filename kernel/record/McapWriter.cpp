@@ -158,6 +158,10 @@ void McapWriter::flushChunk() {
   std::fflush(file_);
 }
 
+void McapWriter::flush() {
+  if (file_) std::fflush(file_);
+}
+
 void McapWriter::close() {
   if (!file_) return;
   flushChunk();

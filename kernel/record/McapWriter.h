@@ -37,6 +37,8 @@ class McapWriter {
   std::size_t chunkBytes() const { return chunk_.size(); }
   /// Writes the open chunk and its message indexes, and flushes the file.
   void flushChunk();
+  /// Flushes what was written outside chunks (header, schemas, channels, attachments).
+  void flush();
   /// Flushes the last chunk and writes the data end, the summary and the footer. Idempotent.
   void close();
   const std::string& path() const { return path_; }

@@ -135,6 +135,7 @@ RunRecorder::RunRecorder(const std::string& path)
     channels_.push_back(writer_->addChannel(c.topic, schema, "json"));
     topicNames_.push_back(c.topic);
   }
+  writer_->flush();  // a run killed before its first chunk still leaves an MCAP file
 }
 
 RunRecorder::~RunRecorder() {
@@ -168,6 +169,7 @@ void RunRecorder::recordScene(double t, const SceneDescription& scene) {
       writer_->addAttachment(name, "model/stl", data, toNanoseconds(t));
       if (attachmentTap_) attachmentTap_(name, data);
     }
+    writer_->flush();
   }
   write(Scene, t, sceneJson(t, scene));
 }

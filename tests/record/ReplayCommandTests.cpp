@@ -113,8 +113,17 @@ TEST_SUITE("record") {
            "facts: ['(Timer){ duration=50 }']\n";
     Subprocess child({RELACT_BINARY, "run", dir / "long.yaml", "--record", dir / "long.mcap",
                       "--quiet", "--no-watch"});
-    // Chunks close after each simulated second: wait for two of them.
-    std::this_thread::sleep_for(std::chrono::milliseconds(2600));
+    // Chunks close after each simulated second (about 80 KiB here): wait for the first, and a
+    // little into the second, whatever the machine's load.
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    std::error_code ec;
+    auto size = [&] {
+      auto n = fs::file_size(dir / "long.mcap", ec);
+      return ec ? 0 : n;
+    };
+    while (std::chrono::steady_clock::now() < deadline && size() < 20000)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     child.signal(SIGKILL);
     child.wait();
     auto j = replayJson(dir / "long.mcap", "end");

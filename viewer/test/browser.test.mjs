@@ -88,6 +88,15 @@ async function checkRecordedRun() {
   const out = path.join(work, 'normal');
   const run = recordRun(relact, path.join(source, 'configs/experiment/normal.yaml'), out);
   const viewer = await startViewer(relact, [run.mcap]);
+  check(viewer.url.startsWith('http://127.0.0.1:'), 'served on 127.0.0.1: ' + viewer.url);
+  const { port } = new URL(viewer.url);
+  for (const [where, status] of [['node_modules/three/../../../CMakeLists.txt', 404], ['src/%2e%2e/%2e%2e/README.md', 404],
+                                 ['api/attachment?name=nothing.stl', 404], ['node_modules/puppeteer-core/package.json', 404],
+                                 ['node_modules/three/build/three.module.js', 200], ['api/recording', 200]]) {
+    const got = await new Promise((resolve) =>  // the path as written, not normalised by a URL
+      http.get({ host: '127.0.0.1', port, path: '/' + where }, (r) => { r.resume(); resolve(r.statusCode); }));
+    check(got === status, `GET /${where}: ${got}, expected ${status}`);
+  }
   const { page, errors } = await open(viewer.url);
   const urdf = fs.readFileSync(path.join(source, 'configs/robots/arm7.urdf'), 'utf8');
   const links = [...urdf.matchAll(/<link name="([^"]+)"/g)].map((m) => m[1]);
