@@ -93,7 +93,8 @@ void streamEvents(const RecordingFeed& feed, const HttpRequest& request,
   }
 }
 
-void serve(const RecordingFeed& feed, bool live, const std::string& source, int port) {
+/// Serves until Ctrl+C; 1 when the port cannot be had.
+int serve(const RecordingFeed& feed, bool live, const std::string& source, int port) {
   fs::path root = viewerDir();
   std::error_code ec;
   if (!fs::exists(root / "node_modules" / "three", ec))
@@ -101,7 +102,14 @@ void serve(const RecordingFeed& feed, bool live, const std::string& source, int 
                  "relact view: %s has no node_modules/three: run `npm ci` there (scripts/setup.sh "
                  "does) or the page cannot draw\n",
                  root.c_str());
-  HttpServer server(port);
+  std::unique_ptr<HttpServer> listening;
+  try {
+    listening = std::make_unique<HttpServer>(port);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "relact view: %s (another --port, or none for a free one)\n", e.what());
+    return 1;
+  }
+  HttpServer& server = *listening;
   std::printf("relact view: http://127.0.0.1:%d/  (Ctrl+C stops)\n", server.port());
   std::fflush(stdout);
   server.serve(
@@ -121,6 +129,7 @@ void serve(const RecordingFeed& feed, bool live, const std::string& source, int 
         }
       },
       g_stopViewing);
+  return 0;
 }
 
 int portArgument(const CommandLine& cl) {
@@ -173,10 +182,10 @@ int viewLive(const CommandLine& cl, int port) {
     std::fprintf(stderr, "relact view: the run ended: %s: %s (t = %.3f s); recorded in %s\n",
                  toString(result.outcome), result.reason.c_str(), result.time, path.c_str());
   });
-  serve(feed, true, scenario.file, port);
+  int status = serve(feed, true, scenario.file, port);
   kernel.requestStop();
   runner.join();
-  return 0;
+  return status;
 }
 
 }  // namespace
@@ -190,8 +199,7 @@ int viewCommand(const CommandLine& cl) {
     McapReader reader(cl.positional.front());
     RecordingFeed feed;
     feed.load(reader);
-    serve(feed, false, reader.path(), port);
-    return 0;
+    return serve(feed, false, reader.path(), port);
   });
 }
 
