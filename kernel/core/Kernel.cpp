@@ -174,6 +174,7 @@ void Kernel::tick() {
   settle();
   retryZombies();
   flushSharedFacts();
+  for (const auto& listener : tickListeners_) listener();
 }
 
 void Kernel::advanceClock() {
