@@ -3,6 +3,7 @@
 add_library(relact_world STATIC
   WorldSpec.cpp
   UrdfRobot.cpp
+  InertiaRepair.cpp
   SimbodyRobot.cpp
   JointDriver.cpp
   ContactForce.cpp

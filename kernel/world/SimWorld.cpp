@@ -24,6 +24,20 @@ constexpr double kContactDampingRatio = 0.5;
 /// Viscous joint damping d on inertia I is stable for d * step / I < 2; keep it below this.
 constexpr double kMaxDampingTimesStepPerInertia = 0.5;
 
+/// The floor: a box this large and thick is a plane for anything a robot reaches.
+constexpr double kFloorSize = 200.0;      // m, edge
+constexpr double kFloorThickness = 10.0;  // m
+
+relact::ObjectInfo floorObject() {
+  relact::ObjectInfo floor;
+  floor.name = "floor";
+  floor.shape.type = relact::ShapeType::Box;
+  floor.shape.size = Eigen::Vector3d(kFloorSize, kFloorSize, kFloorThickness);
+  floor.pose.translation() = Eigen::Vector3d(0, 0, -kFloorThickness / 2);
+  floor.fixed = true;
+  return floor;
+}
+
 relact::ObjectInfo objectAt(relact::ObjectInfo info, const SimTK::Transform& pose) {
   info.pose = fromSimbody(pose);
   return info;
@@ -142,6 +156,11 @@ struct SimWorld::Impl {
   void build();
   void buildRobot(const RobotSpec& robotSpec);
   void buildObjects();
+  void buildFloor();
+  /// Scenario objects come first in contact.shapes; the floor, if any, after them.
+  bool shapeIsFixed(std::size_t shape) const {
+    return shape >= spec.objects.size() || spec.objects[shape].info.fixed;
+  }
   void setUpDriver(const RobotSpec& robotSpec);
   void setUpContactPairs(const SimTK::State& state);
   void warnAboutStartingPenetration();
@@ -158,7 +177,9 @@ struct SimWorld::Impl {
 };
 
 void SimWorld::Impl::buildRobot(const RobotSpec& robotSpec) {
-  description = loadRobotDescription(robotSpec.urdfPath);
+  RobotLoadOptions options;
+  options.repairInertia = robotSpec.repairInertia;
+  description = loadRobotDescription(robotSpec.urdfPath, options);
   warnings = description.warnings;
   model = buildKinematicModel(description, robotSpec.frames, robotSpec.basePose);
   robot = addRobotToSimbody(matter, forces, description, robotSpec.basePose);
@@ -189,6 +210,12 @@ void SimWorld::Impl::buildObjects() {
     }
     contact.shapes.push_back(shape);
   }
+}
+
+void SimWorld::Impl::buildFloor() {
+  const relact::ObjectInfo floor = floorObject();
+  contact.shapes.push_back({floor.shape, SimTK::GroundIndex, toSimbody(floor.pose),
+                            boundingRadius(floor.shape), floor.name});
 }
 
 Eigen::VectorXd SimWorld::Impl::initialConfiguration(const RobotSpec& robotSpec) const {
@@ -255,7 +282,7 @@ void SimWorld::Impl::setUpContactPairs(const SimTK::State& state) {
     for (std::size_t t = 0; t < contact.shapes.size(); ++t) {
       const int target = static_cast<int>(t);
       if (sphere.object == target) continue;
-      const bool bothFree = sphere.object >= 0 && !spec.objects[t].info.fixed;
+      const bool bothFree = sphere.object >= 0 && !shapeIsFixed(t);
       if (bothFree) {
         // Two free objects meet once: through the sphere-shaped one if there is one.
         const bool mineIsSphere = spec.objects[sphere.object].info.shape.type == ShapeType::Sphere;
@@ -264,7 +291,7 @@ void SimWorld::Impl::setUpContactPairs(const SimTK::State& state) {
         if (mineIsSphere == otherIsSphere && sphere.object > target) continue;
       }
       double mass = sphereMass[s];
-      if (!spec.objects[t].info.fixed) {
+      if (!shapeIsFixed(t)) {
         // A point on a free rigid body moves as if it had at least a fifth of the body's mass.
         const double other = spec.objects[t].mass / 5;
         mass = std::isinf(mass) ? other : mass * other / (mass + other);
@@ -326,6 +353,7 @@ void SimWorld::Impl::build() {
       std::make_unique<SimTK::Force::Gravity>(forces, matter, SimTK::Vec3(0, 0, spec.gravity));
   if (spec.robot) buildRobot(*spec.robot);
   buildObjects();
+  if (spec.floor) buildFloor();
   Eigen::VectorXd q0;
   if (spec.robot) {
     q0 = initialConfiguration(*spec.robot);
@@ -489,6 +517,11 @@ void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
   // Forces were computed for the old pose; the integration starts over from the new one.
   impl_->restart(std::move(state));
   impl_->updateSnapshot();
+}
+
+std::optional<relact::ObjectInfo> SimWorld::floor() const {
+  if (!impl_->spec.floor) return std::nullopt;
+  return floorObject();
 }
 
 std::vector<std::string> SimWorld::warnings() const {

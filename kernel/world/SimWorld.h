@@ -35,6 +35,7 @@ class SimWorld : public relact::World {
   std::vector<relact::ObjectInfo> objects() const override;
   std::optional<relact::ObjectInfo> object(const std::string& name) const override;
   std::vector<relact::ContactInfo> contacts() const override;
+  std::optional<relact::ObjectInfo> floor() const override;
 
   struct Impl;
 

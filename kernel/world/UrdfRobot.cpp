@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/InputError.h"
+#include "world/InertiaRepair.h"
 
 namespace relact::internal {
 namespace {
@@ -234,8 +235,27 @@ void addGeometry(const urdf::Link& link, LinkDescription& out, RobotDescription&
   }
 }
 
-void addInertial(const urdf::Link& link, bool moving, LinkDescription& out,
-                 RobotDescription& robot) {
+/// The link's inertia, repaired (with a warning) when it is slightly unphysical and the options
+/// allow it; an InputError naming the link otherwise.
+Eigen::Matrix3d physicalInertia(const std::string& linkName, const Eigen::Matrix3d& inertia,
+                                const RobotLoadOptions& options, RobotDescription& robot) {
+  const InertiaCheck check = checkInertia(inertia);
+  if (check.physical) return inertia;
+  const std::string what = "link '" + linkName + "' has an unphysical inertia (" + check.problem;
+  if (!check.repairable)
+    throw InputError(robot.file, 0, 0,
+                     what + "), too far from a physical one to repair: check its <inertia>");
+  if (!options.repairInertia)
+    throw InputError(robot.file, 0, 0,
+                     what + "); the nearest physical one has " + check.change +
+                         " (world.robot.repair_inertia: true repairs it)");
+  robot.warnings.push_back(robot.file + ": " + what + "); repaired to the nearest physical one, " +
+                           check.change);
+  return check.repaired;
+}
+
+void addInertial(const urdf::Link& link, bool moving, const RobotLoadOptions& options,
+                 LinkDescription& out, RobotDescription& robot) {
   if (link.inertial && link.inertial->mass > 0) {
     const urdf::Inertial& in = *link.inertial;
     const Eigen::Isometry3d frame = toIsometry(in.origin);
@@ -243,7 +263,8 @@ void addInertial(const urdf::Link& link, bool moving, LinkDescription& out,
     inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     out.mass = in.mass;
     out.com = frame.translation();
-    out.inertia = frame.linear() * inertia * frame.linear().transpose();
+    out.inertia = physicalInertia(link.name, inertia, options, robot);
+    out.inertia = frame.linear() * out.inertia * frame.linear().transpose();
     return;
   }
   if (link.inertial) out.com = toIsometry(link.inertial->origin).translation();
@@ -257,7 +278,8 @@ void addInertial(const urdf::Link& link, bool moving, LinkDescription& out,
 
 /// Depth-first walk from the root, so that parents come before children and q follows the
 /// chain order a user expects (joint1, joint2, ...).
-void walk(const urdf::Link& link, int parentIndex, RobotDescription& robot) {
+void walk(const urdf::Link& link, int parentIndex, const RobotLoadOptions& options,
+          RobotDescription& robot) {
   const int index = static_cast<int>(robot.links.size());
   robot.links.emplace_back();
   robot.links.back().name = link.name;
@@ -272,10 +294,10 @@ void walk(const urdf::Link& link, int parentIndex, RobotDescription& robot) {
   }
   LinkDescription description;
   description.name = link.name;
-  addInertial(link, moving, description, robot);
+  addInertial(link, moving, options, description, robot);
   addGeometry(link, description, robot);
   robot.links[index] = std::move(description);
-  for (const urdf::LinkSharedPtr& child : link.child_links) walk(*child, index, robot);
+  for (const urdf::LinkSharedPtr& child : link.child_links) walk(*child, index, options, robot);
 }
 
 }  // namespace
@@ -314,12 +336,13 @@ relact::CollisionBody boundingCollisionBody(int link, const LinkGeometry& geomet
   return body;
 }
 
-RobotDescription loadRobotDescription(const std::string& urdfPath) {
+RobotDescription loadRobotDescription(const std::string& urdfPath,
+                                      const RobotLoadOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = parseUrdf(urdfPath);
   RobotDescription robot;
   robot.file = urdfPath;
   if (!model->getRoot()) throw InputError(urdfPath, 0, 0, "invalid URDF: no root link");
-  walk(*model->getRoot(), -1, robot);
+  walk(*model->getRoot(), -1, options, robot);
   for (int l = 0; l < static_cast<int>(robot.links.size()); ++l)
     for (const LinkGeometry& g : robot.links[l].geometry)
       robot.collision.push_back(boundingCollisionBody(l, g));

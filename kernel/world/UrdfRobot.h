@@ -37,10 +37,18 @@ struct RobotDescription {
   std::vector<std::string> warnings;
 };
 
+struct RobotLoadOptions {
+  /// Repair a slightly unphysical inertia (triangle inequality broken by a little) to the
+  /// nearest physical one, with a warning; false: an InputError instead.
+  bool repairInertia = true;
+};
+
 /// Parses and checks a URDF. Throws InputError naming the file (and urdfdom's complaint).
 /// Missing or unreadable meshes become capsules between joint origins, with a warning.
 /// Massless moving links get a tiny inertia, with a warning.
-RobotDescription loadRobotDescription(const std::string& urdfPath);
+/// An unphysical inertia is repaired with a warning, or refused, as `options` say.
+RobotDescription loadRobotDescription(const std::string& urdfPath,
+                                      const RobotLoadOptions& options = {});
 
 /// The planners' kinematic model of a description, with the scenario's frame aliases.
 /// Throws InputError for an alias on an unknown link.

@@ -146,7 +146,7 @@ DriverSpec parseDriver(const Parser& p, const YAML::Node& node) {
 
 RobotSpec parseRobot(const Parser& p, const YAML::Node& node) {
   p.requireMap(node, "world.robot");
-  p.checkKeys(node, "world.robot", {"urdf", "q0", "base", "frames", "driver"});
+  p.checkKeys(node, "world.robot", {"urdf", "q0", "base", "frames", "driver", "repair_inertia"});
   RobotSpec robot;
   robot.where = p.where(node);
   robot.q0Where = robot.where;
@@ -167,6 +167,8 @@ RobotSpec parseRobot(const Parser& p, const YAML::Node& node) {
       robot.frames.push_back(parseFrame(p, p.text(entry.first, "frame name"), entry.second));
   }
   if (node["driver"]) robot.driver = parseDriver(p, node["driver"]);
+  if (node["repair_inertia"])
+    robot.repairInertia = p.boolean(node["repair_inertia"], "robot.repair_inertia");
   return robot;
 }
 
@@ -277,7 +279,7 @@ WorldSpec parseWorldSpec(const YAML::Node& world, const std::string& scenarioFil
   spec.scenarioFile = scenarioFile;
   if (!world || world.IsNull()) return spec;
   p.requireMap(world, "world");
-  p.checkKeys(world, "world", {"robot", "objects", "gravity", "simulation", "contact"});
+  p.checkKeys(world, "world", {"robot", "objects", "gravity", "floor", "simulation", "contact"});
   if (world["robot"]) spec.robot = parseRobot(p, world["robot"]);
   if (const YAML::Node objects = world["objects"]) {
     if (!objects.IsSequence()) p.fail(objects, "world.objects must be a list");
@@ -289,6 +291,7 @@ WorldSpec parseWorldSpec(const YAML::Node& world, const std::string& scenarioFil
     }
   }
   if (world["gravity"]) spec.gravity = p.number(world["gravity"], "world.gravity");
+  if (world["floor"]) spec.floor = p.boolean(world["floor"], "world.floor");
   if (world["simulation"]) spec.simulation = parseSimulation(p, world["simulation"]);
   if (world["contact"]) spec.contact = parseContact(p, world["contact"]);
   return spec;

@@ -42,6 +42,7 @@ struct RobotSpec {
   Eigen::Isometry3d basePose = Eigen::Isometry3d::Identity();
   std::vector<FrameAlias> frames;
   DriverSpec driver;
+  bool repairInertia = true;  ///< `repair_inertia`: repair slightly unphysical URDF inertias
   SourceLocation where;    ///< the `robot:` node
   SourceLocation q0Where;  ///< the `q0:` node (or `robot:` when absent)
 };
@@ -69,6 +70,7 @@ struct WorldSpec {
   std::optional<RobotSpec> robot;
   std::vector<ObjectSpec> objects;
   double gravity = -9.81;  ///< along world z, m/s^2
+  bool floor = true;       ///< `floor`: a ground plane at z = 0 that robot and objects rest on
   SimulationSpec simulation;
   ContactSpec contact;
   std::string scenarioFile;

@@ -6,13 +6,15 @@ add_executable(test_world
   test_urdf.cpp
   test_kinematics_vs_simbody.cpp
   test_dynamics.cpp
-  test_contact.cpp)
+  test_contact.cpp
+  test_inertia_repair.cpp
+  test_floor.cpp)
 target_link_libraries(test_world PRIVATE relact::world ${Simbody_LIBRARIES} doctest::doctest
                                          Threads::Threads)
 target_compile_options(test_world PRIVATE -UNDEBUG)
 target_compile_definitions(test_world PRIVATE
   RELACT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/configs/robots"
-  RELACT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-foreach(suite spec urdf kinematics dynamics contact)
+  RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}")
+foreach(suite spec urdf kinematics dynamics contact robots)
   add_test(NAME world.${suite} COMMAND test_world --test-suite=world.${suite})
 endforeach()

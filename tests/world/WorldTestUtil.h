@@ -17,7 +17,7 @@ inline std::string robotPath(const std::string& name) {
 }
 
 inline std::string iiwaPath() {
-  return std::string(RELACT_SHARED_DIR) + "/robots/kuka_iiwa/model.urdf";
+  return std::string(RELACT_THIRD_PARTY_ROBOTS) + "/kuka_iiwa/model.urdf";
 }
 
 inline bool haveIiwa() {

@@ -9,8 +9,9 @@ using namespace relact::internal;
 namespace {
 
 WorldSpec planarWithBox(bool withBox) {
+  // planar2 swings below its base: no floor, so that only the box can stop it.
   std::string yaml =
-      "robot:\n  urdf: " + relact::test::robotPath("planar2.urdf") + "\n  q0: [0, 0]\nobjects:\n";
+      "floor: false\nrobot:\n  urdf: " + relact::test::robotPath("planar2.urdf") + "\n  q0: [0, 0]\nobjects:\n";
   // The box top is at z = -0.05; the horizontal arm (shoulder at z = 0.1) swings down into it.
   yaml += withBox ? "  - { name: block, shape: box, size: [0.3, 0.4, 0.2], pos: [0.7, 0, -0.15], "
                     "fixed: true }\n"

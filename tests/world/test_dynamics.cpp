@@ -59,6 +59,7 @@ WorldSpec armWorld(const std::string& robot, const Eigen::VectorXd& q0) {
   spec.robot = RobotSpec{};
   spec.robot->urdfPath = relact::test::robotPath(robot);
   spec.robot->q0 = q0;
+  spec.floor = false;  // planar2 swings below its base, through where the floor would be
   return spec;
 }
 

@@ -48,6 +48,9 @@ class World {
   virtual std::vector<ObjectInfo> objects() const = 0;
   virtual std::optional<ObjectInfo> object(const std::string& name) const = 0;
   virtual std::vector<ContactInfo> contacts() const = 0;
+  /// The ground plane (z = 0) as a fixed object named "floor" (a box whose top face is the
+  /// plane), or nothing when the scenario has `world.floor: false`. Not among objects().
+  virtual std::optional<ObjectInfo> floor() const { return std::nullopt; }
 };
 
 }  // namespace relact
