@@ -23,16 +23,17 @@ void JointDriver::driverTorque(const SimTK::State& state) const {
     // A reference beyond a limit is held at the limit, as a real controller would: pushing
     // into the joint stop only heats the motors.
     const double target = std::clamp(qRef_[i], data_.lower[i], data_.upper[i]);
-    const double error = target - body.getOneQ(state, 0);
-    const double rateError = qdotRef_[i] - body.getOneU(state, 0);
-    acceleration_[body.getFirstUIndex(state)] = data_.spec.kp * error + data_.spec.kd * rateError;
+    const int mobility = robot_.mobility[i];
+    const double error = target - body.getOneQ(state, mobility);
+    const double rateError = qdotRef_[i] - body.getOneU(state, mobility);
+    acceleration_[robot_.uIndex(state, i)] = data_.spec.kp * error + data_.spec.kd * rateError;
   }
   matter_.multiplyByM(state, acceleration_, inertial_);
   if (data_.spec.gravityCompensation) {
     matter_.multiplyBySystemJacobianTranspose(state, gravity_.getBodyForces(state), gravityForce_);
   }
   for (int i = 0; i < dof; ++i) {
-    const int u = robot_.coordinates[i].getFirstUIndex(state);
+    const int u = robot_.uIndex(state, i);
     double tau = inertial_[u];
     if (data_.spec.gravityCompensation) tau -= gravityForce_[u];  // cancel what gravity applies
     data_.applied[i] = std::clamp(tau, -data_.effort[i], data_.effort[i]);
@@ -49,8 +50,9 @@ void JointDriver::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::Spa
   }
   for (int i = 0; i < dof; ++i) {
     const SimTK::MobilizedBody& body = robot_.coordinates[i];
-    const double friction = -data_.damping[i] * body.getOneU(state, 0);
-    body.applyOneMobilityForce(state, 0, data_.applied[i] + friction, mobilityForces);
+    const int mobility = robot_.mobility[i];
+    const double friction = -data_.damping[i] * body.getOneU(state, mobility);
+    body.applyOneMobilityForce(state, mobility, data_.applied[i] + friction, mobilityForces);
   }
 }
 

@@ -332,7 +332,9 @@ void SimWorld::Impl::semiExplicitStep() {
   // kinematics that the next step recomputes for the new q anyway.
   matter.multiplyByN(state, false, state.getU(), qdot);
   state.updQ() += step * qdot;
-  if (hasFreeObjects) matter.normalizeQuaternions(state);
+  if (hasFreeObjects || robot.hasFloating) matter.normalizeQuaternions(state);
+  // Mimic couplers hold at acceleration level; projecting keeps the positions from drifting.
+  if (!robot.mimics.empty()) system.projectQ(state, 1e-10);
   state.updTime() = static_cast<double>(steps + 1) * step;
   system.realize(state, SimTK::Stage::Position);  // the snapshot reads body poses
 }
@@ -409,6 +411,20 @@ void SimWorld::Impl::updateSnapshot() {
     next.robot.q = configuration(state, robot);
     next.robot.qdot = velocities(state, robot);
     next.robot.tau = driver.applied;
+    const SimTK::MobilizedBody& base = robot.hasFloating ? robot.floating : robot.links[0];
+    next.robot.basePose = fromSimbody(base.getBodyTransform(state));
+    if (robot.hasFloating) {
+      // A Free mobilizer's u are the angular and linear velocity in its inboard frame F, which
+      // is fixed in the world (its parent, the root, is welded to ground). The snapshot is
+      // taken at Stage::Position, so the velocities are read from u, not from the cache.
+      const SimTK::Rotation R_GF =
+          robot.links[0].getBodyTransform(state).R() * base.getInboardFrame(state).R();
+      const SimTK::Vector& u = state.getU();
+      const int first = base.getFirstUIndex(state);
+      const SimTK::Vec3 w(u[first], u[first + 1], u[first + 2]);
+      const SimTK::Vec3 v(u[first + 3], u[first + 4], u[first + 5]);
+      next.robot.baseVelocity << fromSimbody(R_GF * w), fromSimbody(R_GF * v);
+    }
   }
   next.objects.reserve(spec.objects.size());
   {

@@ -43,10 +43,48 @@ SimTK::MobilizedBody addLink(SimTK::MobilizedBody& parent, const relact::Kinemat
       const SimTK::Transform X_BM(alignAxis(joint.axis, SimTK::XAxis), SimTK::Vec3(0));
       return SimTK::MobilizedBody::Slider(parent, origin * X_BM, body, X_BM);
     }
+    case relact::JointType::Planar: {
+      // Simbody's Planar turns about z and moves along x and y of its frames: the URDF normal
+      // is that z, and the in-plane axes are the SDK's planarAxes, so both models agree.
+      const SimTK::Transform X_BM(toSimbody(Eigen::Isometry3d(relact::planarAxes(joint.axis))));
+      return SimTK::MobilizedBody::Planar(parent, origin * X_BM, body, X_BM);
+    }
+    case relact::JointType::Floating:
+      return SimTK::MobilizedBody::Free(parent, origin, body, SimTK::Transform());
     case relact::JointType::Fixed:
       break;
   }
   return SimTK::MobilizedBody::Weld(parent, origin, body, SimTK::Transform());
+}
+
+}  // namespace
+
+namespace {
+
+/// q_mimic = multiplier q_leader + offset, as f(q_mimic, q_leader) = 0. The matter subsystem
+/// owns the constraint and the function.
+void addMimicCouplers(SimTK::SimbodyMatterSubsystem& matter, const RobotDescription& robot,
+                      SimbodyRobot& out) {
+  for (const relact::KinematicJoint& joint : robot.joints) {
+    if (joint.mimic < 0) continue;
+    const relact::KinematicJoint& leader = robot.joints[joint.mimic];
+    const SimTK::MobilizedBody& body = out.links[joint.childLink];
+    SimTK::Vector coefficients(3);
+    coefficients[0] = 1;
+    coefficients[1] = -joint.multiplier;
+    coefficients[2] = -joint.offset;
+    const std::vector<SimTK::MobilizedBodyIndex> bodies = {
+        body.getMobilizedBodyIndex(), out.links[leader.childLink].getMobilizedBodyIndex()};
+    const std::vector<SimTK::MobilizerQIndex> qs = {SimTK::MobilizerQIndex(0),
+                                                    SimTK::MobilizerQIndex(0)};
+    SimTK::Constraint::CoordinateCoupler(matter, new SimTK::Function::Linear(coefficients), bodies,
+                                         qs);
+    int leaderIndex = 0;  // the leader's q index: where its body is among the coordinates
+    while (out.coordinates[leaderIndex].getMobilizedBodyIndex() !=
+           out.links[leader.childLink].getMobilizedBodyIndex())
+      ++leaderIndex;
+    out.mimics.push_back({body, leaderIndex, joint.multiplier, joint.offset});
+  }
 }
 
 }  // namespace
@@ -93,8 +131,24 @@ SimbodyRobot addRobotToSimbody(SimTK::SimbodyMatterSubsystem& matter,
     out.links.push_back(addLink(out.links[joint.parentLink], joint, body));
     out.groundFixed[joint.childLink] =
         joint.type == relact::JointType::Fixed && out.groundFixed[joint.parentLink];
-    if (joint.type == relact::JointType::Fixed) continue;
+    if (joint.type == relact::JointType::Floating) {
+      out.floating = out.links.back();
+      out.hasFloating = true;
+    }
+    const bool ownCoordinate = joint.type != relact::JointType::Fixed &&
+                               joint.type != relact::JointType::Floating && joint.mimic < 0;
+    if (!ownCoordinate) continue;
+    if (joint.type == relact::JointType::Planar) {
+      for (int mobility : {1, 2, 0}) {  // relact's (x, y, yaw) are Simbody's q 1, 2, 0
+        out.coordinates.push_back(out.links.back());
+        out.mobility.push_back(mobility);
+        out.hasStop.push_back(false);
+        out.stops.emplace_back();
+      }
+      continue;
+    }
     out.coordinates.push_back(out.links.back());
+    out.mobility.push_back(0);
     const bool bounded = joint.type != relact::JointType::Continuous;
     out.hasStop.push_back(bounded);
     if (bounded) {
@@ -105,25 +159,28 @@ SimbodyRobot addRobotToSimbody(SimTK::SimbodyMatterSubsystem& matter,
       out.stops.emplace_back();
     }
   }
+  addMimicCouplers(matter, robot, out);
   return out;
 }
 
 void setConfiguration(SimTK::State& state, const SimbodyRobot& robot, const Eigen::VectorXd& q) {
   for (std::size_t i = 0; i < robot.coordinates.size(); ++i)
-    robot.coordinates[i].setOneQ(state, 0, q[static_cast<Eigen::Index>(i)]);
+    robot.coordinates[i].setOneQ(state, robot.mobility[i], q[static_cast<Eigen::Index>(i)]);
+  for (const SimbodyRobot::Mimic& m : robot.mimics)
+    m.body.setOneQ(state, 0, m.multiplier * q[m.leader] + m.offset);
 }
 
 Eigen::VectorXd configuration(const SimTK::State& state, const SimbodyRobot& robot) {
   Eigen::VectorXd q(robot.coordinates.size());
   for (std::size_t i = 0; i < robot.coordinates.size(); ++i)
-    q[static_cast<Eigen::Index>(i)] = robot.coordinates[i].getOneQ(state, 0);
+    q[static_cast<Eigen::Index>(i)] = robot.coordinates[i].getOneQ(state, robot.mobility[i]);
   return q;
 }
 
 Eigen::VectorXd velocities(const SimTK::State& state, const SimbodyRobot& robot) {
   Eigen::VectorXd u(robot.coordinates.size());
   for (std::size_t i = 0; i < robot.coordinates.size(); ++i)
-    u[static_cast<Eigen::Index>(i)] = robot.coordinates[i].getOneU(state, 0);
+    u[static_cast<Eigen::Index>(i)] = robot.coordinates[i].getOneU(state, robot.mobility[i]);
   return u;
 }
 
@@ -133,7 +190,7 @@ Eigen::VectorXd effectiveInertias(const SimTK::SimbodyMatterSubsystem& matter,
   matter.calcMInv(state, MInv);
   Eigen::VectorXd inertia(robot.coordinates.size());
   for (std::size_t i = 0; i < robot.coordinates.size(); ++i) {
-    const int u = robot.coordinates[i].getFirstUIndex(state);
+    const int u = robot.uIndex(state, i);
     inertia[static_cast<Eigen::Index>(i)] = 1.0 / MInv(u, u);
   }
   return inertia;

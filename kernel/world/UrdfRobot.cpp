@@ -77,11 +77,12 @@ relact::JointType toJointType(const urdf::Joint& joint, const std::string& file)
       return relact::JointType::Prismatic;
     case urdf::Joint::FIXED:
       return relact::JointType::Fixed;
+    case urdf::Joint::PLANAR:
+      return relact::JointType::Planar;
+    case urdf::Joint::FLOATING:
+      return relact::JointType::Floating;
     default:
-      throw InputError(
-          file, 0, 0,
-          "joint '" + joint.name +
-              "': only revolute, continuous, prismatic and fixed joints are supported");
+      throw InputError(file, 0, 0, "joint '" + joint.name + "' has an unknown type");
   }
 }
 
@@ -94,9 +95,15 @@ relact::KinematicJoint toKinematicJoint(const urdf::Joint& joint, int parent, in
   out.childLink = child;
   out.origin = toIsometry(joint.parent_to_joint_origin_transform);
   out.axis << joint.axis.x, joint.axis.y, joint.axis.z;
-  if (out.type != relact::JointType::Fixed && !(out.axis.norm() > 1e-12))
+  const bool hasAxis =
+      out.type != relact::JointType::Fixed && out.type != relact::JointType::Floating;
+  if (out.type == relact::JointType::Floating && parent != 0)
+    throw InputError(robot.file, 0, 0,
+                     "floating joint '" + joint.name +
+                         "' must attach the root link (a floating joint is the robot's free base)");
+  if (hasAxis && !(out.axis.norm() > 1e-12))
     throw InputError(robot.file, 0, 0, "joint '" + joint.name + "' has a zero axis");
-  if (out.type != relact::JointType::Fixed) out.axis.normalize();
+  if (hasAxis) out.axis.normalize();
   if (joint.limits) {
     out.lower = joint.limits->lower;
     out.upper = joint.limits->upper;
@@ -108,7 +115,7 @@ relact::KinematicJoint toKinematicJoint(const urdf::Joint& joint, int parent, in
       throw InputError(robot.file, 0, 0,
                        "joint '" + joint.name + "': lower limit above the upper limit");
   }
-  if (out.type != relact::JointType::Fixed && !(out.effort > 0))
+  if (hasAxis && !joint.mimic && !(out.effort > 0))
     robot.warnings.push_back(robot.file + ": joint '" + joint.name +
                              "' has no effort limit; the driver does not limit its force");
   return out;
@@ -300,6 +307,31 @@ void walk(const urdf::Link& link, int parentIndex, const RobotLoadOptions& optio
   for (const urdf::LinkSharedPtr& child : link.child_links) walk(*child, index, options, robot);
 }
 
+/// URDF <mimic joint="leader" multiplier="m" offset="o"/>: the joint follows its leader.
+void resolveMimics(const urdf::ModelInterface& model, RobotDescription& robot) {
+  for (relact::KinematicJoint& joint : robot.joints) {
+    const urdf::JointConstSharedPtr source = model.getJoint(joint.name);
+    if (!source || !source->mimic) continue;
+    const std::string& leader = source->mimic->joint_name;
+    int index = -1;
+    for (std::size_t i = 0; i < robot.joints.size(); ++i)
+      if (robot.joints[i].name == leader) index = static_cast<int>(i);
+    const auto single = [](relact::JointType t) {
+      return t == relact::JointType::Revolute || t == relact::JointType::Continuous ||
+             t == relact::JointType::Prismatic;
+    };
+    if (index < 0 || !single(joint.type) || !single(robot.joints[index].type) ||
+        model.getJoint(leader)->mimic)
+      throw InputError(robot.file, 0, 0,
+                       "joint '" + joint.name + "' mimics '" + leader +
+                           "', which is not a revolute, continuous or prismatic joint that "
+                           "mimics none itself");
+    joint.mimic = index;
+    joint.multiplier = source->mimic->multiplier;
+    joint.offset = source->mimic->offset;
+  }
+}
+
 }  // namespace
 
 relact::CollisionBody boundingCollisionBody(int link, const LinkGeometry& geometry) {
@@ -342,7 +374,10 @@ RobotDescription loadRobotDescription(const std::string& urdfPath,
   RobotDescription robot;
   robot.file = urdfPath;
   if (!model->getRoot()) throw InputError(urdfPath, 0, 0, "invalid URDF: no root link");
+  if (model->getRoot()->parent_joint)  // never from urdfdom, but a root has no parent
+    throw InputError(urdfPath, 0, 0, "invalid URDF: the root link has a parent joint");
   walk(*model->getRoot(), -1, options, robot);
+  resolveMimics(*model, robot);
   for (int l = 0; l < static_cast<int>(robot.links.size()); ++l)
     for (const LinkGeometry& g : robot.links[l].geometry)
       robot.collision.push_back(boundingCollisionBody(l, g));

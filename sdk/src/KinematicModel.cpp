@@ -13,32 +13,58 @@ namespace relact {
 
 namespace {
 
-bool isMoving(JointType type) {
-  return type != JointType::Fixed;
+bool hasCoordinate(JointType type) {
+  return type != JointType::Fixed && type != JointType::Floating;
+}
+
+bool isSingleCoordinate(JointType type) {
+  return type == JointType::Revolute || type == JointType::Continuous ||
+         type == JointType::Prismatic;
 }
 
 std::string jointLabel(const KinematicJoint& j, std::size_t index) {
   return "joint " + std::to_string(index) + (j.name.empty() ? "" : " '" + j.name + "'");
 }
 
-/// The motion of a joint at coordinate q, in the joint's frame.
-Eigen::Isometry3d jointMotion(const KinematicJoint& j, double q) {
+/// The motion of a joint at configuration q, in the joint's frame.
+Eigen::Isometry3d jointMotion(const KinematicJoint& j, const Eigen::VectorXd& q) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (j.qIndex < 0) return m;
+  const double value = j.mimic >= 0 ? j.multiplier * q[j.qIndex] + j.offset : q[j.qIndex];
   switch (j.type) {
     case JointType::Revolute:
     case JointType::Continuous:
-      m.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+      m.linear() = Eigen::AngleAxisd(value, j.axis).toRotationMatrix();
       break;
     case JointType::Prismatic:
-      m.translation() = q * j.axis;
+      m.translation() = value * j.axis;
       break;
+    case JointType::Planar: {
+      const Eigen::Matrix3d P = planarAxes(j.axis);
+      m.translation() = q[j.qIndex] * P.col(0) + q[j.qIndex + 1] * P.col(1);
+      m.linear() = Eigen::AngleAxisd(q[j.qIndex + 2], j.axis).toRotationMatrix();
+      break;
+    }
     case JointType::Fixed:
+    case JointType::Floating:
       break;
   }
   return m;
 }
 
 }  // namespace
+
+Eigen::Matrix3d planarAxes(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d n = axis.normalized();
+  // The joint frame's x projected into the plane (its y if x is nearly the normal).
+  const Eigen::Vector3d seed = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX()
+                                                     : Eigen::Vector3d::UnitY();
+  Eigen::Matrix3d P;
+  P.col(0) = (seed - seed.dot(n) * n).normalized();
+  P.col(1) = n.cross(P.col(0));
+  P.col(2) = n;
+  return P;
+}
 
 KinematicModel::KinematicModel(std::vector<std::string> links, std::vector<KinematicJoint> joints,
                                std::vector<CollisionBody> collision, Eigen::Isometry3d basePose)
@@ -62,23 +88,19 @@ KinematicModel::KinematicModel(std::vector<std::string> links, std::vector<Kinem
       throw std::invalid_argument("KinematicModel: link '" + links_[j.childLink] +
                                   "' is the child of two joints");
     jointOfChild_[j.childLink] = static_cast<int>(i);
-    if (!isMoving(j.type)) {
-      j.qIndex = -1;
-      continue;
+    if (j.type == JointType::Floating) {
+      if (j.parentLink != 0 || floatingLink_ >= 0)
+        throw std::invalid_argument("KinematicModel: " + jointLabel(j, i) +
+                                    ": a floating joint must attach the root link, and only one");
+      floatingLink_ = j.childLink;
     }
-    double norm = j.axis.norm();
+    if (!hasCoordinate(j.type)) continue;
+    const double norm = j.axis.norm();
     if (!(norm > 1e-12))
       throw std::invalid_argument("KinematicModel: " + jointLabel(j, i) + " has a zero axis");
     j.axis /= norm;
-    j.qIndex = dof_++;
-    jointNames_.push_back(j.name);
-    const bool unbounded = j.type == JointType::Continuous;
-    const double inf = std::numeric_limits<double>::infinity();
-    lower.push_back(unbounded ? -inf : j.lower);
-    upper.push_back(unbounded ? inf : j.upper);
-    velocity.push_back(j.velocity);
-    effort.push_back(j.effort);
   }
+  assignCoordinates(lower, upper, velocity, effort);
   for (int l = 1; l < linkCount; ++l)
     if (jointOfChild_[l] == -1)
       throw std::invalid_argument("KinematicModel: link '" + links_[l] +
@@ -94,6 +116,51 @@ KinematicModel::KinematicModel(std::vector<std::string> links, std::vector<Kinem
   velocity_ = toVector(velocity);
   effort_ = toVector(effort);
   for (int l = 0; l < linkCount; ++l) addFrame(links_[l], l, Eigen::Isometry3d::Identity());
+}
+
+void KinematicModel::assignCoordinates(std::vector<double>& lower, std::vector<double>& upper,
+                                       std::vector<double>& velocity,
+                                       std::vector<double>& effort) {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto add = [&](const std::string& name, double lo, double hi, const KinematicJoint& j) {
+    jointNames_.push_back(name);
+    lower.push_back(lo);
+    upper.push_back(hi);
+    velocity.push_back(j.velocity);
+    effort.push_back(j.effort);
+  };
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    KinematicJoint& j = joints_[i];
+    j.qIndex = -1;
+    if (!hasCoordinate(j.type) || j.mimic >= 0) continue;
+    j.qIndex = dof_;
+    if (j.type == JointType::Planar) {
+      for (const char* c : {"_x", "_y", "_yaw"}) add(j.name + c, -inf, inf, j);
+      dof_ += 3;
+      continue;
+    }
+    const bool unbounded = j.type == JointType::Continuous;
+    add(j.name, unbounded ? -inf : j.lower, unbounded ? inf : j.upper, j);
+    ++dof_;
+  }
+  // Mimic joints share their leader's coordinate.
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    KinematicJoint& j = joints_[i];
+    if (j.mimic < 0) continue;
+    if (j.mimic >= static_cast<int>(joints_.size()) || j.mimic == static_cast<int>(i) ||
+        !isSingleCoordinate(j.type) || !isSingleCoordinate(joints_[j.mimic].type) ||
+        joints_[j.mimic].mimic >= 0)
+      throw std::invalid_argument("KinematicModel: " + jointLabel(j, i) +
+                                  ": a mimic joint and its leader must be revolute, continuous "
+                                  "or prismatic, and the leader no mimic itself");
+    j.qIndex = joints_[j.mimic].qIndex;
+  }
+}
+
+bool KinematicModel::linkMoves(int link) const {
+  for (int l = link; l > 0; l = joints_[jointOfChild_[l]].parentLink)
+    if (joints_[jointOfChild_[l]].qIndex >= 0) return true;
+  return false;
 }
 
 int KinematicModel::addFrame(const std::string& name, int link, const Eigen::Isometry3d& offset) {
@@ -116,6 +183,7 @@ KinematicData KinematicModel::createData() const {
   KinematicData d;
   d.q = Eigen::VectorXd::Zero(dof_);
   d.linkPose.assign(links_.size(), base_);
+  if (floatingLink_ >= 0) d.floatingBase = base_ * joints_[jointOfChild_[floatingLink_]].origin;
   d.jointAxisWorld.assign(joints_.size(), Eigen::Vector3d::UnitZ());
   d.jointOriginWorld.assign(joints_.size(), Eigen::Vector3d::Zero());
   return d;
@@ -133,8 +201,41 @@ void KinematicModel::forwardKinematics(const Eigen::VectorXd& q, KinematicData& 
     const KinematicJoint& j = joints_[ji];
     const Eigen::Isometry3d jointFrame = data.linkPose[j.parentLink] * j.origin;
     data.jointAxisWorld[ji] = jointFrame.linear() * j.axis;
-    data.jointOriginWorld[ji] = jointFrame.translation();
-    data.linkPose[l] = j.qIndex >= 0 ? jointFrame * jointMotion(j, q[j.qIndex]) : jointFrame;
+    data.linkPose[l] = j.type == JointType::Floating ? data.floatingBase
+                                                     : jointFrame * jointMotion(j, q);
+    // A planar joint turns about the child's origin, which its translation moved.
+    data.jointOriginWorld[ji] = j.type == JointType::Planar
+                                    ? Eigen::Vector3d(data.linkPose[l].translation())
+                                    : Eigen::Vector3d(jointFrame.translation());
+  }
+}
+
+template <class Visit>
+void KinematicModel::visitChain(const KinematicData& data, int link, const Eigen::Vector3d& p,
+                                Visit&& visit) const {
+  for (int l = link; l > 0;) {
+    const int ji = jointOfChild_[l];
+    const KinematicJoint& j = joints_[ji];
+    l = j.parentLink;
+    if (j.qIndex < 0) continue;
+    const Eigen::Vector3d& axis = data.jointAxisWorld[ji];
+    const double m = j.mimic >= 0 ? j.multiplier : 1.0;
+    switch (j.type) {
+      case JointType::Prismatic:
+        visit(j.qIndex, m * axis);
+        break;
+      case JointType::Planar: {
+        const Eigen::Matrix3d R =
+            data.linkPose[j.parentLink].linear() * j.origin.linear() * planarAxes(j.axis);
+        visit(j.qIndex, R.col(0));
+        visit(j.qIndex + 1, R.col(1));
+        visit(j.qIndex + 2, axis.cross(p - data.jointOriginWorld[ji]));
+        break;
+      }
+      default:
+        visit(j.qIndex, m * axis.cross(p - data.jointOriginWorld[ji]));
+        break;
+    }
   }
 }
 
@@ -147,19 +248,8 @@ void KinematicModel::pointJacobian(const KinematicData& data, int link,
                                    const Eigen::Vector3d& pointInLink,
                                    Eigen::Ref<Eigen::MatrixXd> J) const {
   J.setZero();
-  const Eigen::Vector3d p = data.linkPose[link] * pointInLink;
-  for (int l = link; l > 0;) {
-    const int ji = jointOfChild_[l];
-    const KinematicJoint& j = joints_[ji];
-    if (j.qIndex >= 0) {
-      const Eigen::Vector3d& axis = data.jointAxisWorld[ji];
-      if (j.type == JointType::Prismatic)
-        J.col(j.qIndex) = axis;
-      else
-        J.col(j.qIndex) = axis.cross(p - data.jointOriginWorld[ji]);
-    }
-    l = j.parentLink;
-  }
+  visitChain(data, link, data.linkPose[link] * pointInLink,
+             [&J](int i, const Eigen::Vector3d& v) { J.col(i) += v; });
 }
 
 void KinematicModel::framePositionJacobian(const KinematicData& data, int frame,
@@ -179,17 +269,9 @@ double KinematicModel::distance(const KinematicData& data, int body, const Objec
   const Eigen::Vector3d pointInLink = c.a + s.t * (c.b - c.a);
   const Eigen::Vector3d p = pose * pointInLink;
   gradient.setZero();
-  for (int l = c.link; l > 0;) {
-    const int ji = jointOfChild_[l];
-    const KinematicJoint& j = joints_[ji];
-    if (j.qIndex >= 0) {
-      const Eigen::Vector3d& axis = data.jointAxisWorld[ji];
-      const Eigen::Vector3d v =
-          j.type == JointType::Prismatic ? axis : axis.cross(p - data.jointOriginWorld[ji]);
-      gradient[j.qIndex] = s.normal.dot(v);
-    }
-    l = j.parentLink;
-  }
+  visitChain(data, c.link, p, [&](int i, const Eigen::Vector3d& v) {
+    gradient[i] += s.normal.dot(v);
+  });
   return s.distance - c.radius;
 }
 

@@ -53,3 +53,60 @@ TEST_SUITE("world.robots") {
                       doctest::Contains("world.floor must be true or false"));
   }
 }
+
+namespace {
+
+/// A floating-base robot: a 10 kg box body on four sphere feet, with a 1 kg arm on a pin.
+const char* kWalkerUrdf = R"(<robot name="walker">
+  <link name="world"/>
+  <joint name="free" type="floating"><parent link="world"/><child link="body"/><origin xyz="0 0 0.3"/></joint>
+  <link name="body">
+    <inertial><mass value="10"/><inertia ixx="0.083" ixy="0" ixz="0" iyy="0.142" iyz="0" izz="0.208"/></inertial>
+    <collision><origin xyz="0.17 0.12 -0.1"/><geometry><sphere radius="0.03"/></geometry></collision>
+    <collision><origin xyz="0.17 -0.12 -0.1"/><geometry><sphere radius="0.03"/></geometry></collision>
+    <collision><origin xyz="-0.17 0.12 -0.1"/><geometry><sphere radius="0.03"/></geometry></collision>
+    <collision><origin xyz="-0.17 -0.12 -0.1"/><geometry><sphere radius="0.03"/></geometry></collision>
+  </link>
+  <joint name="shoulder" type="revolute"><parent link="body"/><child link="arm"/>
+    <origin xyz="0 0 0.05"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="50" velocity="2"/></joint>
+  <link name="arm">
+    <inertial><origin xyz="0 0 0.15"/><mass value="1"/><inertia ixx="0.008" ixy="0" ixz="0" iyy="0.008" iyz="0" izz="0.001"/></inertial>
+    <collision><origin xyz="0 0 0.15"/><geometry><cylinder radius="0.03" length="0.3"/></geometry></collision>
+  </link>
+</robot>)";
+
+}  // namespace
+
+TEST_SUITE("world.robots") {
+  TEST_CASE("a floating-base robot falls onto the floor and stands on its feet; its pose is state") {
+    const relact::test::TempFile urdf("walker.urdf", kWalkerUrdf);
+    for (bool floor : {true, false}) {
+      CAPTURE(floor);
+      auto world = SimWorld::create(relact::test::parseWorld(
+          "floor: " + std::string(floor ? "true" : "false") + "\nrobot: { urdf: " + urdf.path() +
+          ", q0: [0.3] }"));
+      Robot& robot = *world->robot();
+      CHECK(robot.dof() == 1);  // the base pose is not a commanded joint
+      CHECK(robot.model().linkNames()[robot.model().floatingLink()] == "body");
+      CHECK(robot.state().basePose.translation().z() == doctest::Approx(0.3));
+      world->advanceTo(2.0);
+      const RobotState s = robot.state();
+      if (!floor) {
+        CHECK(s.basePose.translation().z() < -10);
+        continue;
+      }
+      // Feet 10 cm below the body's centre, 3 cm radius: the body rests at 13 cm, level.
+      CHECK(s.basePose.translation().z() == doctest::Approx(0.13).epsilon(0.05));
+      CHECK(s.basePose.linear().col(2).z() > 0.999);
+      CHECK(s.baseVelocity.norm() < 0.02);
+      CHECK(s.q[0] == doctest::Approx(0.3).epsilon(0.05));  // the driver holds the arm
+      // Kinematics follow the free base: the arm's tip from the state's base pose.
+      KinematicData data = robot.model().createData();
+      data.floatingBase = s.basePose;
+      robot.model().forwardKinematics(s.q, data);
+      const int arm = robot.model().frameId("arm");
+      const Eigen::Vector3d shoulder = robot.model().framePose(data, arm).translation();
+      CHECK((shoulder - s.basePose * Eigen::Vector3d(0, 0, 0.05)).norm() < 1e-9);
+    }
+  }
+}

@@ -30,14 +30,30 @@ struct SimbodyReference {
     setConfiguration(state, robot, q);
     system.realize(state, SimTK::Stage::Position);
   }
+  /// Puts a free base at a random pose (relative to its joint frame); returns its world pose.
+  Eigen::Isometry3d moveFloatingBase(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() << u(rng), u(rng), u(rng);
+    X.linear() = Eigen::AngleAxisd(3 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized())
+                     .toRotationMatrix();
+    robot.floating.setQToFitTransform(state, toSimbody(X));
+    system.realize(state, SimTK::Stage::Position);
+    return fromSimbody(robot.floating.getBodyTransform(state));
+  }
   Eigen::MatrixXd stationJacobian(int link, const Eigen::Vector3d& station) const {
     SimTK::Matrix J;
     matter.calcStationJacobian(state, robot.links[link].getMobilizedBodyIndex(), toSimbody(station),
                                J);
     Eigen::MatrixXd out(3, robot.coordinates.size());
     for (std::size_t i = 0; i < robot.coordinates.size(); ++i) {
-      const int u = robot.coordinates[i].getFirstUIndex(state);
+      const int u = robot.uIndex(state, i);
       for (int r = 0; r < 3; ++r) out(r, static_cast<Eigen::Index>(i)) = J(r, u);
+    }
+    // A mimic joint moves with its leader: u_mimic = multiplier u_leader.
+    for (const SimbodyRobot::Mimic& m : robot.mimics) {
+      const int u = m.body.getFirstUIndex(state);
+      for (int r = 0; r < 3; ++r) out(r, m.leader) += m.multiplier * J(r, u);
     }
     return out;
   }
@@ -63,8 +79,9 @@ void compareWithSimbody(const std::string& urdf, const Eigen::Isometry3d& base) 
   double worstPose = 0, worstJacobian = 0;
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(*model, rng);
-    model->forwardKinematics(q, data);
     reference.setQ(q);
+    if (model->floatingLink() >= 0) data.floatingBase = reference.moveFloatingBase(rng);
+    model->forwardKinematics(q, data);
     for (int l = 0; l < static_cast<int>(model->linkNames().size()); ++l) {
       const Eigen::Isometry3d simbody =
           fromSimbody(reference.robot.links[l].getBodyTransform(reference.state));
@@ -170,6 +187,61 @@ TEST_SUITE("world.kinematics") {
 )");
     compareWithSimbody(urdf.path(), someBase());
     compareWithFiniteDifferences(urdf.path());
+  }
+}
+
+// Every URDF joint type: a free base, a tilted planar joint, revolute and prismatic joints with
+// mimic joints that follow them (one mimics a leader that comes after it in the tree).
+TEST_SUITE("world.kinematics") {
+  TEST_CASE("floating, planar and mimic joints match Simbody") {
+    const char* inertial =
+        R"(<inertial><origin xyz="0.02 0.01 0.03"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
+    std::string text = R"(<robot name="alltypes">
+  <link name="world"/>
+  <joint name="free" type="floating"><parent link="world"/><child link="torso"/><origin xyz="0 0 1" rpy="0.1 0.2 0.3"/></joint>
+  <link name="torso">INERTIAL</link>
+  <joint name="base" type="planar"><parent link="torso"/><child link="cart"/>
+    <origin xyz="0.1 0.2 0" rpy="0.3 -0.2 0.5"/><axis xyz="0 0.3 1"/><limit effort="100" velocity="1"/></joint>
+  <link name="cart">INERTIAL</link>
+  <joint name="finger" type="revolute"><parent link="cart"/><child link="fingerlink"/>
+    <origin xyz="0 0.1 0.05"/><axis xyz="1 0 0"/><limit lower="-2" upper="2" effort="10" velocity="1"/>
+    <mimic joint="elbow" multiplier="-0.5" offset="0.2"/></joint>
+  <link name="fingerlink">INERTIAL</link>
+  <joint name="elbow" type="revolute"><parent link="cart"/><child link="arm"/>
+    <origin xyz="0.2 0 0.1" rpy="0 0.4 0"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="10" velocity="1"/></joint>
+  <link name="arm">INERTIAL</link>
+  <joint name="slide" type="prismatic"><parent link="arm"/><child link="slider"/>
+    <origin xyz="0.3 0 0"/><axis xyz="1 0 0"/><limit lower="-0.2" upper="0.2" effort="10" velocity="1"/></joint>
+  <link name="slider">INERTIAL</link>
+  <joint name="twin" type="prismatic"><parent link="arm"/><child link="twinlink"/>
+    <origin xyz="0.3 0.05 0"/><axis xyz="0 0 1"/><limit lower="-0.4" upper="0.4" effort="10" velocity="1"/>
+    <mimic joint="slide" multiplier="2"/></joint>
+  <link name="twinlink">INERTIAL</link>
+</robot>)";
+    for (std::size_t at = text.find("INERTIAL"); at != std::string::npos; at = text.find("INERTIAL"))
+      text.replace(at, 8, inertial);
+    const relact::test::TempFile urdf("alltypes.urdf", text);
+    const RobotDescription description = loadRobotDescription(urdf.path());
+    const auto model = buildKinematicModel(description, {});
+    // The free base is state, the mimic joints follow: x, y, yaw, elbow, slide.
+    REQUIRE(model->dof() == 5);
+    CHECK(model->jointNames() ==
+          std::vector<std::string>{"base_x", "base_y", "base_yaw", "elbow", "slide"});
+    CHECK(model->linkNames()[model->floatingLink()] == "torso");
+    CHECK_FALSE(model->linkMoves(model->floatingLink()));
+    compareWithSimbody(urdf.path(), someBase());
+    compareWithFiniteDifferences(urdf.path());
+  }
+
+  TEST_CASE("a floating joint below the root, or a mimic of a missing joint, is refused") {
+    const relact::test::TempFile deep("deepfloat.urdf", R"(<robot name="d"><link name="a"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint><link name="b"/>
+  <joint name="f" type="floating"><parent link="b"/><child link="c"/></joint><link name="c"/></robot>)");
+    CHECK_THROWS_WITH(loadRobotDescription(deep.path()), doctest::Contains("must attach the root"));
+    const relact::test::TempFile mimic("badmimic.urdf", R"(<robot name="d"><link name="a"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="nothere"/></joint><link name="b"/></robot>)");
+    CHECK_THROWS_WITH(loadRobotDescription(mimic.path()), doctest::Contains("'nothere'"));
   }
 }
 

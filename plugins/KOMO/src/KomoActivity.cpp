@@ -20,10 +20,13 @@ struct KOMO : ThreadedActivity {
     const komo::Specs specs = readSpecs();
     Robot& r = robot();
     const KinematicModel& model = r.model();
-    const Eigen::VectorXd q0 = r.state().q;
+    const RobotState start = r.state();
+    std::vector<ObjectInfo> objects = world().objects();
+    if (const auto floor = world().floor()) objects.push_back(*floor);  // "floor" in specs
     std::unique_ptr<komo::Problem> problem;
     try {
-      problem = std::make_unique<komo::Problem>(specs, model, q0, world().objects());
+      problem = std::make_unique<komo::Problem>(specs, model, start.q, objects);
+      problem->floatingBase = start.basePose;
     } catch (const komo::SpecsError& e) {
       throw FileException(e.what());
     }

@@ -79,6 +79,8 @@ Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::Vecto
   }
   if (specs.collision) {
     margin = specs.collision->margin;
+    for (std::size_t b = 0; b < m.collisionBodies().size(); ++b)
+      if (m.linkMoves(m.collisionBodies()[b].link)) bodies.push_back(static_cast<int>(b));
     if (specs.collision->objects.empty()) obstacles = objects;
     for (std::size_t i = 0; i < specs.collision->objects.size(); ++i) {
       const std::string& name = specs.collision->objects[i];
@@ -136,6 +138,7 @@ void Evaluator::evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool de
   constraintIndex_ = 0;
   for (int t = 1; t <= p_.T; ++t) {
     q_ = x.segment((t - 1) * p_.n, p_.n);
+    data_.floatingBase = p_.floatingBase;
     p_.model.forwardKinematics(q_, data_);
     addStep(t, m, derivatives, out);
   }
@@ -184,8 +187,7 @@ void Evaluator::addStep(int t, const Multipliers& m, bool derivatives, Evaluatio
     inequalityGradient_[j] = -1.0;
     addInequality(p_.lower[j] - q_[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
   }
-  const int bodies = static_cast<int>(model.collisionBodies().size());
-  for (int b = 0; b < bodies; ++b) {
+  for (int b : p_.bodies) {
     for (const ObjectInfo& o : p_.obstacles) {
       const double d = model.distance(data_, b, o, distanceGradient_);
       inequalityGradient_ = -distanceGradient_;

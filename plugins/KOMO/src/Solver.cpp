@@ -173,6 +173,7 @@ Result solve(const Problem& problem, const SolverOptions& options, const Iterati
 
 double reachExcess(const Problem& p, const Eigen::MatrixXd& trajectory, std::string* worst) {
   KinematicData data = p.model.createData();
+  data.floatingBase = p.floatingBase;
   double excess = -1e300;
   for (const ReachTask& r : p.reach) {
     for (int t = r.tBegin; t <= r.tEnd; ++t) {

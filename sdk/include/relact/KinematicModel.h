@@ -10,10 +10,14 @@
 
 namespace relact {
 
-enum class JointType { Revolute, Continuous, Prismatic, Fixed };
+/// Planar: translation in the plane normal to `axis` and rotation about it, three coordinates
+/// (x, y, yaw) in that order; the plane's x and y are planarAxes(axis). Floating: the free base,
+/// at most one, on the root link; its pose is state (KinematicData::floatingBase), not in q.
+enum class JointType { Revolute, Continuous, Prismatic, Fixed, Planar, Floating };
 
 /// One joint of the kinematic tree. The child link's frame is
-/// parentLinkFrame * origin * motion(axis, q[qIndex]).
+/// parentLinkFrame * origin * motion(axis, q[qIndex]). A mimic joint (URDF <mimic>) has no
+/// coordinate of its own: it moves by multiplier * q[leader's qIndex] + offset.
 struct KinematicJoint {
   std::string name;
   JointType type = JointType::Fixed;
@@ -21,9 +25,15 @@ struct KinematicJoint {
   int childLink = -1;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
-  int qIndex = -1;  ///< -1 for fixed joints
+  int qIndex = -1;  ///< -1 for fixed and floating joints; the first of three for planar
   double lower = 0, upper = 0, velocity = 0, effort = 0;
+  int mimic = -1;  ///< index (into joints) of the joint this one mimics, -1 if none
+  double multiplier = 1.0, offset = 0.0;
 };
+
+/// Columns: the in-plane x and y directions of a planar joint with normal `axis`, then the
+/// axis itself (x, y of the joint frame when the axis is its z).
+Eigen::Matrix3d planarAxes(const Eigen::Vector3d& axis);
 
 /// A collision primitive attached to a link: a sphere (a == b) or a capsule from a to b,
 /// both points in the link frame.
@@ -61,6 +71,10 @@ class KinematicModel {
   const Eigen::VectorXd& effortLimits() const { return effort_; }
   const std::vector<CollisionBody>& collisionBodies() const { return collision_; }
   const Eigen::Isometry3d& basePose() const { return base_; }
+  /// The link moved by the floating joint (the robot's free base), -1 for a fixed-base robot.
+  int floatingLink() const { return floatingLink_; }
+  /// Whether some coordinate of q moves the link (false for links rigidly on the base).
+  bool linkMoves(int link) const;
 
   /// Adds a named frame (alias) on a link; returns its id. Link names are frames already.
   int addFrame(const std::string& name, int link, const Eigen::Isometry3d& offset);
@@ -96,11 +110,22 @@ class KinematicModel {
   std::vector<std::string> jointNames_;
   Eigen::VectorXd lower_, upper_, velocity_, effort_;
   Eigen::Isometry3d base_;
+  int floatingLink_ = -1;
   int dof_ = 0;
+
+  void assignCoordinates(std::vector<double>& lower, std::vector<double>& upper,
+                         std::vector<double>& velocity, std::vector<double>& effort);
+  /// Calls visit(qIndex, dp/dq) for every coordinate that moves world point p on `link`.
+  template <class Visit>
+  void visitChain(const KinematicData& data, int link, const Eigen::Vector3d& p,
+                  Visit&& visit) const;
 };
 
 /// Workspace for one thread: create once with KinematicModel::createData(), reuse.
 struct KinematicData {
+  /// World pose of KinematicModel::floatingLink(), for a floating-base robot: set it from
+  /// RobotState::basePose before forwardKinematics (createData puts it at the zero pose).
+  Eigen::Isometry3d floatingBase = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q;
   std::vector<Eigen::Isometry3d> linkPose;       ///< world pose of each link
   std::vector<Eigen::Vector3d> jointAxisWorld;   ///< per joint, world axis

@@ -2,6 +2,7 @@
 // What an activity sees of the simulated world. Implemented inside the kernel (Simbody);
 // every method is safe to call from any thread and returns a consistent snapshot.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,11 @@ struct RobotState {
   Eigen::VectorXd q;     ///< joint positions, in KinematicModel::jointNames() order
   Eigen::VectorXd qdot;  ///< joint velocities
   Eigen::VectorXd tau;   ///< torques the joint driver applied in the last step
+  /// World pose of the free base (KinematicModel::floatingLink()) of a floating-base robot; the
+  /// root link's fixed pose otherwise. Put it in KinematicData::floatingBase for kinematics.
+  Eigen::Isometry3d basePose = Eigen::Isometry3d::Identity();
+  /// The free base's angular then linear velocity, world frame (zero for a fixed base).
+  Eigen::Matrix<double, 6, 1> baseVelocity = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
 /// A contact between a robot link and a world object (or two objects).

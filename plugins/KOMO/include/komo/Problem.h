@@ -52,11 +52,16 @@ class Problem {
   Eigen::VectorXd lower, upper;    ///< limits shrunk by the margin
   double margin = 0.0;
   std::vector<ObjectInfo> obstacles;  ///< objects of the collision constraint
+  /// Collision bodies the plan can move: bodies on links rigidly on the base (which no motion
+  /// separates from what they stand on) are not constrained.
+  std::vector<int> bodies;
+  /// Where a floating-base robot's base stands (RobotState::basePose) while the plan runs.
+  Eigen::Isometry3d floatingBase = Eigen::Isometry3d::Identity();
 
   int variables() const { return T * n; }
   int constraintsPerStep() const {
     return 2 * static_cast<int>(limitedJoints.size()) +
-           static_cast<int>(model.collisionBodies().size() * obstacles.size());
+           static_cast<int>(bodies.size() * obstacles.size());
   }
   /// Configuration at step t (0..T) of a variable vector.
   Eigen::VectorXd configuration(const Eigen::VectorXd& x, int t) const {
