@@ -4,6 +4,7 @@ add_library(relact_world STATIC
   WorldSpec.cpp
   UrdfRobot.cpp
   InertiaRepair.cpp
+  ConvexHull.cpp
   SimbodyRobot.cpp
   JointDriver.cpp
   ContactForce.cpp
@@ -14,7 +15,7 @@ target_include_directories(relact_world PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
 target_include_directories(relact_world SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(relact_world
   PUBLIC relact::sdk relact_common yaml-cpp Eigen3::Eigen
-  PRIVATE ${Simbody_LIBRARIES} urdfdom::urdfdom_model)
+  PRIVATE ${Simbody_LIBRARIES} urdfdom::urdfdom_model Qhull::qhull_r)
 # Debian's Simbody 3.7 changes class layouts under NDEBUG (segfault in realizeTopology, SPEC §6):
 # everything that includes Simbody is built with NDEBUG undefined.
 target_compile_options(relact_world PRIVATE -UNDEBUG)

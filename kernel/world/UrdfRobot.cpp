@@ -201,6 +201,57 @@ std::string resolveMeshPath(const std::string& filename, const std::string& urdf
   return (fs::path(urdfFile).parent_path() / name).lexically_normal().string();
 }
 
+/// The hull of a collision mesh (link frame) and its fitted spheres.
+void addMeshHull(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& vertices,
+                 LinkDescription& out) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(vertices.size());
+  for (const Eigen::Vector3d& v : vertices) points.push_back(pose * v);
+  ConvexHull hull = convexHull(points);
+  for (const FittedSphere& s : fitSpheres(hull)) {
+    relact::CollisionBody body;
+    body.a = body.b = s.center;
+    body.radius = s.radius;
+    out.meshSpheres.push_back(body);
+  }
+  out.hulls.push_back(std::move(hull));
+}
+
+/// The URDF's visual elements, kept for viewers; a mesh that cannot be found is warned about.
+void addVisuals(const urdf::Link& link, LinkDescription& out, RobotDescription& robot) {
+  for (const urdf::VisualSharedPtr& visual : link.visual_array) {
+    if (!visual || !visual->geometry) continue;
+    relact::LinkVisual v;
+    v.pose = toIsometry(visual->origin);
+    const urdf::Geometry& g = *visual->geometry;
+    if (g.type == urdf::Geometry::MESH) {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      v.isMesh = true;
+      v.meshFileAsWritten = mesh.filename;
+      v.meshFile = resolveMeshPath(mesh.filename, robot.file);
+      v.meshScale << mesh.scale.x, mesh.scale.y, mesh.scale.z;
+      if (!fs::is_regular_file(v.meshFile)) {
+        robot.warnings.push_back(robot.file + ": link '" + link.name + "': visual mesh '" +
+                                 mesh.filename + "' not found; a viewer cannot draw it");
+        v.meshFile.clear();
+      }
+    } else if (g.type == urdf::Geometry::SPHERE) {
+      v.shape.type = relact::ShapeType::Sphere;
+      v.shape.radius = static_cast<const urdf::Sphere&>(g).radius;
+    } else if (g.type == urdf::Geometry::BOX) {
+      const urdf::Vector3& dim = static_cast<const urdf::Box&>(g).dim;
+      v.shape.type = relact::ShapeType::Box;
+      v.shape.size << dim.x, dim.y, dim.z;
+    } else if (g.type == urdf::Geometry::CYLINDER) {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
+      v.shape.type = relact::ShapeType::Cylinder;
+      v.shape.radius = cylinder.radius;
+      v.shape.length = cylinder.length;
+    }
+    out.visuals.push_back(v);
+  }
+}
+
 void addGeometry(const urdf::Link& link, LinkDescription& out, RobotDescription& robot) {
   bool approximated = false;
   for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
@@ -232,8 +283,16 @@ void addGeometry(const urdf::Link& link, LinkDescription& out, RobotDescription&
         approximated = true;
         continue;
       }
-      geometry = boundingCapsule(vertices);
-      geometry.pose = pose * geometry.pose;
+      try {
+        addMeshHull(pose, vertices, out);
+      } catch (const std::exception& e) {
+        robot.warnings.push_back(robot.file + ": link '" + link.name + "': mesh '" + mesh.filename +
+                                 "' has no volume (" + e.what() + "); bounded by a capsule");
+        geometry = boundingCapsule(vertices);
+        geometry.pose = pose * geometry.pose;
+        out.geometry.push_back(geometry);
+      }
+      continue;
     }
     out.geometry.push_back(geometry);
   }
@@ -303,6 +362,7 @@ void walk(const urdf::Link& link, int parentIndex, const RobotLoadOptions& optio
   description.name = link.name;
   addInertial(link, moving, options, description, robot);
   addGeometry(link, description, robot);
+  addVisuals(link, description, robot);
   robot.links[index] = std::move(description);
   for (const urdf::LinkSharedPtr& child : link.child_links) walk(*child, index, options, robot);
 }
@@ -378,9 +438,14 @@ RobotDescription loadRobotDescription(const std::string& urdfPath,
     throw InputError(urdfPath, 0, 0, "invalid URDF: the root link has a parent joint");
   walk(*model->getRoot(), -1, options, robot);
   resolveMimics(*model, robot);
-  for (int l = 0; l < static_cast<int>(robot.links.size()); ++l)
+  for (int l = 0; l < static_cast<int>(robot.links.size()); ++l) {
     for (const LinkGeometry& g : robot.links[l].geometry)
       robot.collision.push_back(boundingCollisionBody(l, g));
+    for (relact::CollisionBody body : robot.links[l].meshSpheres) {
+      body.link = l;
+      robot.collision.push_back(body);
+    }
+  }
   return robot;
 }
 
@@ -391,6 +456,13 @@ std::shared_ptr<const relact::KinematicModel> buildKinematicModel(
   for (const LinkDescription& link : robot.links) names.push_back(link.name);
   auto model =
       std::make_shared<relact::KinematicModel>(names, robot.joints, robot.collision, basePose);
+  std::vector<relact::LinkVisual> visuals;
+  for (int l = 0; l < static_cast<int>(robot.links.size()); ++l)
+    for (relact::LinkVisual v : robot.links[l].visuals) {
+      v.link = l;
+      visuals.push_back(std::move(v));
+    }
+  model->setVisuals(std::move(visuals));
   for (const FrameAlias& alias : frames) {
     const auto it = std::find(names.begin(), names.end(), alias.link);
     const SourceLocation& w = alias.where;

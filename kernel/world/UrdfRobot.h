@@ -9,6 +9,7 @@
 
 #include "relact/KinematicModel.h"
 #include "relact/Shapes.h"
+#include "world/ConvexHull.h"
 #include "world/WorldSpec.h"
 
 namespace relact::internal {
@@ -25,6 +26,11 @@ struct LinkDescription {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, link axes
   std::vector<LinkGeometry> geometry;
+  /// Convex hulls of the link's collision meshes (link frame) and the spheres fitted around
+  /// them: contact and the planners' distances both use these spheres.
+  std::vector<ConvexHull> hulls;
+  std::vector<relact::CollisionBody> meshSpheres;
+  std::vector<relact::LinkVisual> visuals;
 };
 
 /// Links ordered parent before child (link 0 is the root); joints[i] has childLink i + 1.
@@ -44,7 +50,8 @@ struct RobotLoadOptions {
 };
 
 /// Parses and checks a URDF. Throws InputError naming the file (and urdfdom's complaint).
-/// Missing or unreadable meshes become capsules between joint origins, with a warning.
+/// Collision meshes (STL, OBJ, VTP via Simbody's PolygonalMesh) become convex hulls with fitted
+/// spheres; missing or unreadable ones capsules between joint origins, with a warning.
 /// Massless moving links get a tiny inertia, with a warning.
 /// An unphysical inertia is repaired with a warning, or refused, as `options` say.
 RobotDescription loadRobotDescription(const std::string& urdfPath,

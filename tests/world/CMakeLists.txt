@@ -8,7 +8,8 @@ add_executable(test_world
   test_dynamics.cpp
   test_contact.cpp
   test_inertia_repair.cpp
-  test_floor.cpp)
+  test_floor.cpp
+  test_meshes.cpp)
 target_link_libraries(test_world PRIVATE relact::world ${Simbody_LIBRARIES} doctest::doctest
                                          Threads::Threads)
 target_compile_options(test_world PRIVATE -UNDEBUG)

@@ -44,6 +44,18 @@ struct CollisionBody {
   double radius = 0.0;
 };
 
+/// A visual element of a link as the URDF gives it, for viewers: a primitive shape, or a mesh
+/// file (resolved path; empty when the URDF's name could not be resolved) with its scale.
+struct LinkVisual {
+  int link = -1;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the link frame
+  bool isMesh = false;
+  Shape shape;               ///< when !isMesh
+  std::string meshFile;      ///< when isMesh
+  std::string meshFileAsWritten;
+  Eigen::Vector3d meshScale = Eigen::Vector3d::Ones();
+};
+
 /// A named point on a link (a link's origin, or an alias like `endeff` from the scenario).
 struct KinematicFrame {
   std::string name;
@@ -76,6 +88,10 @@ class KinematicModel {
   /// Whether some coordinate of q moves the link (false for links rigidly on the base).
   bool linkMoves(int link) const;
 
+  /// The URDF's visual elements (the planners ignore them; viewers draw them).
+  const std::vector<LinkVisual>& visuals() const { return visuals_; }
+  void setVisuals(std::vector<LinkVisual> visuals) { visuals_ = std::move(visuals); }
+
   /// Adds a named frame (alias) on a link; returns its id. Link names are frames already.
   int addFrame(const std::string& name, int link, const Eigen::Isometry3d& offset);
   /// Frame id of a link name or alias, -1 if unknown.
@@ -107,6 +123,7 @@ class KinematicModel {
   std::vector<int> jointOfChild_;  ///< joint index whose child is link i, -1 for the root
   std::vector<CollisionBody> collision_;
   std::vector<KinematicFrame> frames_;
+  std::vector<LinkVisual> visuals_;
   std::vector<std::string> jointNames_;
   Eigen::VectorXd lower_, upper_, velocity_, effort_;
   Eigen::Isometry3d base_;
