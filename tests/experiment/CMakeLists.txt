@@ -9,3 +9,16 @@ target_compile_definitions(experiment_tests PRIVATE
   EXPERIMENT_DIR="${PROJECT_SOURCE_DIR}/configs/experiment")
 add_dependencies(experiment_tests relact KOMO runTrajectory Timer)
 add_test(NAME experiment COMMAND experiment_tests)
+
+# The reach around the obstacle on the third-party iiwa with its STL meshes (skipped without it).
+add_executable(experiment_iiwa_meshes_tests MeshedIiwaTests.cpp
+  ${PROJECT_SOURCE_DIR}/tests/kernel/Subprocess.cpp)
+target_include_directories(experiment_iiwa_meshes_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)
+target_link_libraries(experiment_iiwa_meshes_tests PRIVATE doctest::doctest)
+target_compile_definitions(experiment_iiwa_meshes_tests PRIVATE
+  RELACT_BINARY="$<TARGET_FILE:relact>"
+  KOMO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs/komo"
+  RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}")
+add_dependencies(experiment_iiwa_meshes_tests relact KOMO runTrajectory ContactSensor)
+add_test(NAME experiment.iiwa_meshes COMMAND experiment_iiwa_meshes_tests)
+set_tests_properties(experiment.iiwa_meshes PROPERTIES SKIP_RETURN_CODE 77)
