@@ -96,7 +96,9 @@ struct Control : relact::ActivityS {
     if (statenum == relact::ABORT) return;
     relact::Robot& r = robot();
     const relact::KinematicModel& m = r.model();
-    const Eigen::VectorXd q = r.state().q;
+    const relact::RobotState state = r.state();
+    const Eigen::VectorXd& q = state.q;
+    data_.floatingBase = state.basePose;  // a free base is where it stands, not commanded
 
     const double err = error(m, q);
     if (err <= tol_) {

@@ -94,3 +94,31 @@ TEST_SUITE("world.robots") {
                          doctest::Contains("too far from a physical one"), InputError);
   }
 }
+
+TEST_SUITE("world.robots") {
+  TEST_CASE("the shipped PR2-class and humanoid load with their inertias repaired") {
+    const RobotDescription pr2 = loadRobotDescription(relact::test::robotPath("mobile_manipulator.urdf"));
+    int repaired = 0;
+    for (const std::string& w : pr2.warnings) repaired += w.find("unphysical inertia") != std::string::npos;
+    CHECK(repaired == 2);
+    const auto pr2Model = buildKinematicModel(pr2, {});
+    // base x, y, yaw + torso + 2 x 7 arm joints + 2 grippers (the second fingers mimic) + head.
+    CHECK(pr2Model->dof() == 22);
+    CHECK(pr2Model->floatingLink() == -1);
+    const RobotDescription humanoid = loadRobotDescription(relact::test::robotPath("humanoid.urdf"));
+    repaired = 0;
+    for (const std::string& w : humanoid.warnings)
+      repaired += w.find("unphysical inertia") != std::string::npos;
+    CHECK(repaired == 4);
+    const auto humanoidModel = buildKinematicModel(humanoid, {});
+    CHECK(humanoidModel->dof() == 23);
+    CHECK(humanoidModel->linkNames()[humanoidModel->floatingLink()] == "pelvis");
+    // The humanoid lands on its feet and stays up for a while under the joint driver.
+    auto world = SimWorld::create(relact::test::parseWorld(
+        "robot: { urdf: " + relact::test::robotPath("humanoid.urdf") + " }"));
+    world->advanceTo(0.5);
+    const RobotState s = world->robot()->state();
+    CHECK(s.q.allFinite());
+    CHECK(s.basePose.translation().z() > 0.6);  // standing: the pelvis starts at 0.655 m
+  }
+}

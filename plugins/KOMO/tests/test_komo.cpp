@@ -262,3 +262,35 @@ TEST_CASE("the trajectory file has the documented format at full precision") {
   CHECK(rows == s.specs.T + 1);
   std::remove(path.c_str());
 }
+
+TEST_CASE("a floating-base robot is planned with its base where it stands") {
+  // planar2 on a free base (link "pelvis"): the base pose is state, not part of q.
+  KinematicJoint free;
+  free.name = "free";
+  free.type = JointType::Floating;
+  free.parentLink = 0;
+  free.childLink = 1;
+  std::vector<KinematicJoint> joints = {
+      free, testarms::revolute("j1", 1, 2, testarms::transform(0, 0, 0), 3.0),
+      testarms::revolute("j2", 2, 3, testarms::transform(0.5, 0, 0), 3.0)};
+  KinematicModel model({"world", "pelvis", "link1", "link2"}, joints,
+                       {{3, {0, 0, 0}, {0.4, 0, 0}, 0.05}}, Eigen::Isometry3d::Identity());
+  model.addFrame("tip", 3, testarms::transform(0.4, 0, 0));
+  REQUIRE(model.dof() == 2);
+  const std::string yaml(R"(T: 40
+duration: 2.0
+objectives:
+  - { type: reach, frame: tip, target: [2.3, 1.6, 0.5], time: [1.0, 1.0], weight: 100 }
+)");
+  const Specs specs = parseSpecs(yaml, "floating.yaml");
+  Problem problem(specs, model, Eigen::Vector2d(0.1, 0.2), {});
+  problem.floatingBase = testarms::transform(2, 1, 0.5);  // the base stands at (2, 1, 0.5)
+  const Result r = solve(problem, specs.solver);
+  REQUIRE(r.status == Status::Converged);
+  CHECK(rejectionReason(problem, specs.solver, r).empty());
+  KinematicData data = model.createData();
+  data.floatingBase = problem.floatingBase;
+  model.forwardKinematics(r.trajectory.col(specs.T), data);
+  CHECK((model.framePose(data, model.frameId("tip")).translation() -
+         Eigen::Vector3d(2.3, 1.6, 0.5)).norm() < 0.01);
+}

@@ -12,7 +12,7 @@ namespace relact {
 namespace internal {
 
 /// Bumped whenever the layout of anything in this SDK that crosses the plugin boundary changes.
-constexpr int SDK_ABI_VERSION = 1;
+constexpr int SDK_ABI_VERSION = 2;  // 2: floating base (RobotState, KinematicData), World::floor
 
 /// Result of one guarded call into plugin code.
 struct Outcome {
