@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/PluginLoader.h"
+#include "relact/Registration.h"
 
 using namespace relact::internal;
 namespace fs = std::filesystem;
@@ -46,7 +47,9 @@ TEST_CASE("a library without the factory is refused") {
 
 TEST_CASE("a plugin built for another SDK ABI version is refused") {
   PluginError e = onlyRefusal({dir("wrongabi")});
-  CHECK(e.reason().find("SDK ABI version 99") != std::string::npos);
+  // WrongAbi.cpp declares this kernel's version + 98.
+  const std::string version = std::to_string(relact::internal::SDK_ABI_VERSION + 98);
+  CHECK(e.reason().find("SDK ABI version " + version) != std::string::npos);
   CHECK(e.reason().find("rebuild") != std::string::npos);
 }
 
