@@ -15,7 +15,8 @@ target_link_libraries(test_world PRIVATE relact::world ${Simbody_LIBRARIES} doct
 target_compile_options(test_world PRIVATE -UNDEBUG)
 target_compile_definitions(test_world PRIVATE
   RELACT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/configs/robots"
-  RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}")
+  RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}"
+  RELACT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 foreach(suite spec urdf kinematics dynamics contact robots)
   add_test(NAME world.${suite} COMMAND test_world --test-suite=world.${suite})
 endforeach()

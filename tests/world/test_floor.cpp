@@ -1,6 +1,8 @@
 // The floor: a ground plane at z = 0 with contact, on by default, `world.floor: false` removes it.
 #include <doctest/doctest.h>
 
+#include <sstream>
+
 #include "WorldTestUtil.h"
 
 using namespace relact;
@@ -108,5 +110,24 @@ TEST_SUITE("world.robots") {
       const Eigen::Vector3d shoulder = robot.model().framePose(data, arm).translation();
       CHECK((shoulder - s.basePose * Eigen::Vector3d(0, 0, 0.05)).norm() < 1e-9);
     }
+  }
+}
+
+TEST_SUITE("world.robots") {
+  TEST_CASE("docs/world.md's world: reference parses, with the floor and inertia repair keys") {
+    std::ifstream in(std::string(RELACT_DOCS_DIR) + "/world.md");
+    REQUIRE(in);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string doc = text.str();
+    const std::size_t start = doc.find("```yaml\nworld:");
+    REQUIRE(start != std::string::npos);
+    const std::size_t body = start + 8, end = doc.find("```", body);
+    const YAML::Node node = YAML::Load(doc.substr(body, end - body));
+    const WorldSpec spec = parseWorldSpec(node["world"], std::string(RELACT_DOCS_DIR) + "/x.yaml");
+    CHECK(spec.floor);
+    REQUIRE(spec.robot);
+    CHECK(spec.robot->repairInertia);
+    CHECK(spec.objects.size() == 3);
   }
 }
