@@ -179,6 +179,7 @@ struct SimWorld::Impl {
 void SimWorld::Impl::buildRobot(const RobotSpec& robotSpec) {
   RobotLoadOptions options;
   options.repairInertia = robotSpec.repairInertia;
+  options.floatingBase = robotSpec.floatingBase;
   description = loadRobotDescription(robotSpec.urdfPath, options);
   warnings = description.warnings;
   model = buildKinematicModel(description, robotSpec.frames, robotSpec.basePose);

@@ -392,6 +392,35 @@ void resolveMimics(const urdf::ModelInterface& model, RobotDescription& robot) {
   }
 }
 
+/// robot.floating_base: a massless "world" root and a floating joint to the URDF's root.
+void makeRootFloating(RobotDescription& robot) {
+  for (const relact::KinematicJoint& joint : robot.joints)
+    if (joint.type == relact::JointType::Floating)
+      throw InputError(robot.file, 0, 0,
+                       "world.robot.floating_base: the URDF has a floating joint already ('" +
+                           joint.name + "')");
+  for (const LinkDescription& link : robot.links)
+    if (link.name == "world")
+      throw InputError(robot.file, 0, 0,
+                       "world.robot.floating_base: the URDF has a link 'world' already; give it a "
+                       "floating joint to the robot's body instead");
+  for (relact::KinematicJoint& joint : robot.joints) {
+    ++joint.parentLink;
+    ++joint.childLink;
+    if (joint.mimic >= 0) ++joint.mimic;  // joint indices shift with the new first joint
+  }
+  LinkDescription world;
+  world.name = "world";
+  robot.links.insert(robot.links.begin(), world);
+  relact::KinematicJoint free;
+  free.name = "floating_base";
+  free.type = relact::JointType::Floating;
+  free.parentLink = 0;
+  free.childLink = 1;
+  robot.joints.insert(robot.joints.begin(), free);
+  robot.damping.insert(robot.damping.begin(), 0.0);
+}
+
 }  // namespace
 
 relact::CollisionBody boundingCollisionBody(int link, const LinkGeometry& geometry) {
@@ -438,6 +467,7 @@ RobotDescription loadRobotDescription(const std::string& urdfPath,
     throw InputError(urdfPath, 0, 0, "invalid URDF: the root link has a parent joint");
   walk(*model->getRoot(), -1, options, robot);
   resolveMimics(*model, robot);
+  if (options.floatingBase) makeRootFloating(robot);
   for (int l = 0; l < static_cast<int>(robot.links.size()); ++l) {
     for (const LinkGeometry& g : robot.links[l].geometry)
       robot.collision.push_back(boundingCollisionBody(l, g));

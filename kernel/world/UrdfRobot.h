@@ -47,6 +47,9 @@ struct RobotLoadOptions {
   /// Repair a slightly unphysical inertia (triangle inequality broken by a little) to the
   /// nearest physical one, with a warning; false: an InputError instead.
   bool repairInertia = true;
+  /// Make the URDF's root a free base (a floating joint from a massless "world" link), for
+  /// descriptions whose root is the robot's body, as humanoid and mobile-base URDFs often are.
+  bool floatingBase = false;
 };
 
 /// Parses and checks a URDF. Throws InputError naming the file (and urdfdom's complaint).

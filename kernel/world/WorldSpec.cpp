@@ -146,7 +146,7 @@ DriverSpec parseDriver(const Parser& p, const YAML::Node& node) {
 
 RobotSpec parseRobot(const Parser& p, const YAML::Node& node) {
   p.requireMap(node, "world.robot");
-  p.checkKeys(node, "world.robot", {"urdf", "q0", "base", "frames", "driver", "repair_inertia"});
+  p.checkKeys(node, "world.robot", {"urdf", "q0", "base", "frames", "driver", "repair_inertia", "floating_base"});
   RobotSpec robot;
   robot.where = p.where(node);
   robot.q0Where = robot.where;
@@ -169,6 +169,8 @@ RobotSpec parseRobot(const Parser& p, const YAML::Node& node) {
   if (node["driver"]) robot.driver = parseDriver(p, node["driver"]);
   if (node["repair_inertia"])
     robot.repairInertia = p.boolean(node["repair_inertia"], "robot.repair_inertia");
+  if (node["floating_base"])
+    robot.floatingBase = p.boolean(node["floating_base"], "robot.floating_base");
   return robot;
 }
 

@@ -43,6 +43,7 @@ struct RobotSpec {
   std::vector<FrameAlias> frames;
   DriverSpec driver;
   bool repairInertia = true;  ///< `repair_inertia`: repair slightly unphysical URDF inertias
+  bool floatingBase = false;  ///< `floating_base`: the URDF's root becomes a free base
   SourceLocation where;    ///< the `robot:` node
   SourceLocation q0Where;  ///< the `q0:` node (or `robot:` when absent)
 };

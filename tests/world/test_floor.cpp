@@ -131,3 +131,25 @@ TEST_SUITE("world.robots") {
     CHECK(spec.objects.size() == 3);
   }
 }
+
+TEST_SUITE("world.robots") {
+  TEST_CASE("floating_base: true frees a URDF whose root is the robot's body") {
+    std::string text = kWalkerUrdf;
+    // The walker without its world link and floating joint: the root is the body.
+    text.erase(text.find("  <link name=\"world\"/>"), text.find("  <link name=\"body\">") -
+                                                            text.find("  <link name=\"world\"/>"));
+    const relact::test::TempFile urdf("rootbody.urdf", text);
+    for (bool floating : {false, true}) {
+      CAPTURE(floating);
+      auto world = SimWorld::create(relact::test::parseWorld(
+          "robot: { urdf: " + urdf.path() + ", base: { pos: [0, 0, 0.3] }, floating_base: " +
+          (floating ? "true" : "false") + " }"));
+      const KinematicModel& model = world->robot()->model();
+      CHECK(model.dof() == 1);
+      CHECK((model.floatingLink() >= 0) == floating);
+      world->advanceTo(1.0);
+      const double z = world->robot()->state().basePose.translation().z();
+      CHECK(z == doctest::Approx(floating ? 0.13 : 0.3).epsilon(0.05));  // on its feet, or held
+    }
+  }
+}
