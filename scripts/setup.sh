@@ -9,7 +9,7 @@ packages=(cmake g++ make pkg-config ccache
   libeigen3-dev libsimbody-dev liburdfdom-dev libyaml-cpp-dev
   libboost-dev libboost-filesystem-dev doctest-dev libbenchmark-dev
   clips coinor-libipopt-dev libreadline-dev pybind11-dev python3-dev cyclonedds-dev
-  nlohmann-json3-dev chromium nodejs)
+  nlohmann-json3-dev chromium nodejs libqhull-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/InputError.h"
+#include "world/InertiaRepair.h"
 
 namespace relact::internal {
 namespace {
@@ -76,11 +77,12 @@ relact::JointType toJointType(const urdf::Joint& joint, const std::string& file)
       return relact::JointType::Prismatic;
     case urdf::Joint::FIXED:
       return relact::JointType::Fixed;
+    case urdf::Joint::PLANAR:
+      return relact::JointType::Planar;
+    case urdf::Joint::FLOATING:
+      return relact::JointType::Floating;
     default:
-      throw InputError(
-          file, 0, 0,
-          "joint '" + joint.name +
-              "': only revolute, continuous, prismatic and fixed joints are supported");
+      throw InputError(file, 0, 0, "joint '" + joint.name + "' has an unknown type");
   }
 }
 
@@ -93,9 +95,15 @@ relact::KinematicJoint toKinematicJoint(const urdf::Joint& joint, int parent, in
   out.childLink = child;
   out.origin = toIsometry(joint.parent_to_joint_origin_transform);
   out.axis << joint.axis.x, joint.axis.y, joint.axis.z;
-  if (out.type != relact::JointType::Fixed && !(out.axis.norm() > 1e-12))
+  const bool hasAxis =
+      out.type != relact::JointType::Fixed && out.type != relact::JointType::Floating;
+  if (out.type == relact::JointType::Floating && parent != 0)
+    throw InputError(robot.file, 0, 0,
+                     "floating joint '" + joint.name +
+                         "' must attach the root link (a floating joint is the robot's free base)");
+  if (hasAxis && !(out.axis.norm() > 1e-12))
     throw InputError(robot.file, 0, 0, "joint '" + joint.name + "' has a zero axis");
-  if (out.type != relact::JointType::Fixed) out.axis.normalize();
+  if (hasAxis) out.axis.normalize();
   if (joint.limits) {
     out.lower = joint.limits->lower;
     out.upper = joint.limits->upper;
@@ -107,7 +115,7 @@ relact::KinematicJoint toKinematicJoint(const urdf::Joint& joint, int parent, in
       throw InputError(robot.file, 0, 0,
                        "joint '" + joint.name + "': lower limit above the upper limit");
   }
-  if (out.type != relact::JointType::Fixed && !(out.effort > 0))
+  if (hasAxis && !joint.mimic && !(out.effort > 0))
     robot.warnings.push_back(robot.file + ": joint '" + joint.name +
                              "' has no effort limit; the driver does not limit its force");
   return out;
@@ -193,6 +201,57 @@ std::string resolveMeshPath(const std::string& filename, const std::string& urdf
   return (fs::path(urdfFile).parent_path() / name).lexically_normal().string();
 }
 
+/// The hull of a collision mesh (link frame) and its fitted spheres.
+void addMeshHull(const Eigen::Isometry3d& pose, const std::vector<Eigen::Vector3d>& vertices,
+                 LinkDescription& out) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(vertices.size());
+  for (const Eigen::Vector3d& v : vertices) points.push_back(pose * v);
+  ConvexHull hull = convexHull(points);
+  for (const FittedSphere& s : fitSpheres(hull)) {
+    relact::CollisionBody body;
+    body.a = body.b = s.center;
+    body.radius = s.radius;
+    out.meshSpheres.push_back(body);
+  }
+  out.hulls.push_back(std::move(hull));
+}
+
+/// The URDF's visual elements, kept for viewers; a mesh that cannot be found is warned about.
+void addVisuals(const urdf::Link& link, LinkDescription& out, RobotDescription& robot) {
+  for (const urdf::VisualSharedPtr& visual : link.visual_array) {
+    if (!visual || !visual->geometry) continue;
+    relact::LinkVisual v;
+    v.pose = toIsometry(visual->origin);
+    const urdf::Geometry& g = *visual->geometry;
+    if (g.type == urdf::Geometry::MESH) {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      v.isMesh = true;
+      v.meshFileAsWritten = mesh.filename;
+      v.meshFile = resolveMeshPath(mesh.filename, robot.file);
+      v.meshScale << mesh.scale.x, mesh.scale.y, mesh.scale.z;
+      if (!fs::is_regular_file(v.meshFile)) {
+        robot.warnings.push_back(robot.file + ": link '" + link.name + "': visual mesh '" +
+                                 mesh.filename + "' not found; a viewer cannot draw it");
+        v.meshFile.clear();
+      }
+    } else if (g.type == urdf::Geometry::SPHERE) {
+      v.shape.type = relact::ShapeType::Sphere;
+      v.shape.radius = static_cast<const urdf::Sphere&>(g).radius;
+    } else if (g.type == urdf::Geometry::BOX) {
+      const urdf::Vector3& dim = static_cast<const urdf::Box&>(g).dim;
+      v.shape.type = relact::ShapeType::Box;
+      v.shape.size << dim.x, dim.y, dim.z;
+    } else if (g.type == urdf::Geometry::CYLINDER) {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
+      v.shape.type = relact::ShapeType::Cylinder;
+      v.shape.radius = cylinder.radius;
+      v.shape.length = cylinder.length;
+    }
+    out.visuals.push_back(v);
+  }
+}
+
 void addGeometry(const urdf::Link& link, LinkDescription& out, RobotDescription& robot) {
   bool approximated = false;
   for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
@@ -224,8 +283,16 @@ void addGeometry(const urdf::Link& link, LinkDescription& out, RobotDescription&
         approximated = true;
         continue;
       }
-      geometry = boundingCapsule(vertices);
-      geometry.pose = pose * geometry.pose;
+      try {
+        addMeshHull(pose, vertices, out);
+      } catch (const std::exception& e) {
+        robot.warnings.push_back(robot.file + ": link '" + link.name + "': mesh '" + mesh.filename +
+                                 "' has no volume (" + e.what() + "); bounded by a capsule");
+        geometry = boundingCapsule(vertices);
+        geometry.pose = pose * geometry.pose;
+        out.geometry.push_back(geometry);
+      }
+      continue;
     }
     out.geometry.push_back(geometry);
   }
@@ -234,8 +301,27 @@ void addGeometry(const urdf::Link& link, LinkDescription& out, RobotDescription&
   }
 }
 
-void addInertial(const urdf::Link& link, bool moving, LinkDescription& out,
-                 RobotDescription& robot) {
+/// The link's inertia, repaired (with a warning) when it is slightly unphysical and the options
+/// allow it; an InputError naming the link otherwise.
+Eigen::Matrix3d physicalInertia(const std::string& linkName, const Eigen::Matrix3d& inertia,
+                                const RobotLoadOptions& options, RobotDescription& robot) {
+  const InertiaCheck check = checkInertia(inertia);
+  if (check.physical) return inertia;
+  const std::string what = "link '" + linkName + "' has an unphysical inertia (" + check.problem;
+  if (!check.repairable)
+    throw InputError(robot.file, 0, 0,
+                     what + "), too far from a physical one to repair: check its <inertia>");
+  if (!options.repairInertia)
+    throw InputError(robot.file, 0, 0,
+                     what + "); the nearest physical one has " + check.change +
+                         " (world.robot.repair_inertia: true repairs it)");
+  robot.warnings.push_back(robot.file + ": " + what + "); repaired to the nearest physical one, " +
+                           check.change);
+  return check.repaired;
+}
+
+void addInertial(const urdf::Link& link, bool moving, const RobotLoadOptions& options,
+                 LinkDescription& out, RobotDescription& robot) {
   if (link.inertial && link.inertial->mass > 0) {
     const urdf::Inertial& in = *link.inertial;
     const Eigen::Isometry3d frame = toIsometry(in.origin);
@@ -243,7 +329,8 @@ void addInertial(const urdf::Link& link, bool moving, LinkDescription& out,
     inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     out.mass = in.mass;
     out.com = frame.translation();
-    out.inertia = frame.linear() * inertia * frame.linear().transpose();
+    out.inertia = physicalInertia(link.name, inertia, options, robot);
+    out.inertia = frame.linear() * out.inertia * frame.linear().transpose();
     return;
   }
   if (link.inertial) out.com = toIsometry(link.inertial->origin).translation();
@@ -257,7 +344,8 @@ void addInertial(const urdf::Link& link, bool moving, LinkDescription& out,
 
 /// Depth-first walk from the root, so that parents come before children and q follows the
 /// chain order a user expects (joint1, joint2, ...).
-void walk(const urdf::Link& link, int parentIndex, RobotDescription& robot) {
+void walk(const urdf::Link& link, int parentIndex, const RobotLoadOptions& options,
+          RobotDescription& robot) {
   const int index = static_cast<int>(robot.links.size());
   robot.links.emplace_back();
   robot.links.back().name = link.name;
@@ -272,10 +360,65 @@ void walk(const urdf::Link& link, int parentIndex, RobotDescription& robot) {
   }
   LinkDescription description;
   description.name = link.name;
-  addInertial(link, moving, description, robot);
+  addInertial(link, moving, options, description, robot);
   addGeometry(link, description, robot);
+  addVisuals(link, description, robot);
   robot.links[index] = std::move(description);
-  for (const urdf::LinkSharedPtr& child : link.child_links) walk(*child, index, robot);
+  for (const urdf::LinkSharedPtr& child : link.child_links) walk(*child, index, options, robot);
+}
+
+/// URDF <mimic joint="leader" multiplier="m" offset="o"/>: the joint follows its leader.
+void resolveMimics(const urdf::ModelInterface& model, RobotDescription& robot) {
+  for (relact::KinematicJoint& joint : robot.joints) {
+    const urdf::JointConstSharedPtr source = model.getJoint(joint.name);
+    if (!source || !source->mimic) continue;
+    const std::string& leader = source->mimic->joint_name;
+    int index = -1;
+    for (std::size_t i = 0; i < robot.joints.size(); ++i)
+      if (robot.joints[i].name == leader) index = static_cast<int>(i);
+    const auto single = [](relact::JointType t) {
+      return t == relact::JointType::Revolute || t == relact::JointType::Continuous ||
+             t == relact::JointType::Prismatic;
+    };
+    if (index < 0 || !single(joint.type) || !single(robot.joints[index].type) ||
+        model.getJoint(leader)->mimic)
+      throw InputError(robot.file, 0, 0,
+                       "joint '" + joint.name + "' mimics '" + leader +
+                           "', which is not a revolute, continuous or prismatic joint that "
+                           "mimics none itself");
+    joint.mimic = index;
+    joint.multiplier = source->mimic->multiplier;
+    joint.offset = source->mimic->offset;
+  }
+}
+
+/// robot.floating_base: a massless "world" root and a floating joint to the URDF's root.
+void makeRootFloating(RobotDescription& robot) {
+  for (const relact::KinematicJoint& joint : robot.joints)
+    if (joint.type == relact::JointType::Floating)
+      throw InputError(robot.file, 0, 0,
+                       "world.robot.floating_base: the URDF has a floating joint already ('" +
+                           joint.name + "')");
+  for (const LinkDescription& link : robot.links)
+    if (link.name == "world")
+      throw InputError(robot.file, 0, 0,
+                       "world.robot.floating_base: the URDF has a link 'world' already; give it a "
+                       "floating joint to the robot's body instead");
+  for (relact::KinematicJoint& joint : robot.joints) {
+    ++joint.parentLink;
+    ++joint.childLink;
+    if (joint.mimic >= 0) ++joint.mimic;  // joint indices shift with the new first joint
+  }
+  LinkDescription world;
+  world.name = "world";
+  robot.links.insert(robot.links.begin(), world);
+  relact::KinematicJoint free;
+  free.name = "floating_base";
+  free.type = relact::JointType::Floating;
+  free.parentLink = 0;
+  free.childLink = 1;
+  robot.joints.insert(robot.joints.begin(), free);
+  robot.damping.insert(robot.damping.begin(), 0.0);
 }
 
 }  // namespace
@@ -314,15 +457,25 @@ relact::CollisionBody boundingCollisionBody(int link, const LinkGeometry& geomet
   return body;
 }
 
-RobotDescription loadRobotDescription(const std::string& urdfPath) {
+RobotDescription loadRobotDescription(const std::string& urdfPath,
+                                      const RobotLoadOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = parseUrdf(urdfPath);
   RobotDescription robot;
   robot.file = urdfPath;
   if (!model->getRoot()) throw InputError(urdfPath, 0, 0, "invalid URDF: no root link");
-  walk(*model->getRoot(), -1, robot);
-  for (int l = 0; l < static_cast<int>(robot.links.size()); ++l)
+  if (model->getRoot()->parent_joint)  // never from urdfdom, but a root has no parent
+    throw InputError(urdfPath, 0, 0, "invalid URDF: the root link has a parent joint");
+  walk(*model->getRoot(), -1, options, robot);
+  resolveMimics(*model, robot);
+  if (options.floatingBase) makeRootFloating(robot);
+  for (int l = 0; l < static_cast<int>(robot.links.size()); ++l) {
     for (const LinkGeometry& g : robot.links[l].geometry)
       robot.collision.push_back(boundingCollisionBody(l, g));
+    for (relact::CollisionBody body : robot.links[l].meshSpheres) {
+      body.link = l;
+      robot.collision.push_back(body);
+    }
+  }
   return robot;
 }
 
@@ -333,6 +486,13 @@ std::shared_ptr<const relact::KinematicModel> buildKinematicModel(
   for (const LinkDescription& link : robot.links) names.push_back(link.name);
   auto model =
       std::make_shared<relact::KinematicModel>(names, robot.joints, robot.collision, basePose);
+  std::vector<relact::LinkVisual> visuals;
+  for (int l = 0; l < static_cast<int>(robot.links.size()); ++l)
+    for (relact::LinkVisual v : robot.links[l].visuals) {
+      v.link = l;
+      visuals.push_back(std::move(v));
+    }
+  model->setVisuals(std::move(visuals));
   for (const FrameAlias& alias : frames) {
     const auto it = std::find(names.begin(), names.end(), alias.link);
     const SourceLocation& w = alias.where;

@@ -9,6 +9,7 @@
 
 #include "relact/KinematicModel.h"
 #include "relact/Shapes.h"
+#include "world/ConvexHull.h"
 #include "world/WorldSpec.h"
 
 namespace relact::internal {
@@ -25,6 +26,11 @@ struct LinkDescription {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, link axes
   std::vector<LinkGeometry> geometry;
+  /// Convex hulls of the link's collision meshes (link frame) and the spheres fitted around
+  /// them: contact and the planners' distances both use these spheres.
+  std::vector<ConvexHull> hulls;
+  std::vector<relact::CollisionBody> meshSpheres;
+  std::vector<relact::LinkVisual> visuals;
 };
 
 /// Links ordered parent before child (link 0 is the root); joints[i] has childLink i + 1.
@@ -37,10 +43,22 @@ struct RobotDescription {
   std::vector<std::string> warnings;
 };
 
+struct RobotLoadOptions {
+  /// Repair a slightly unphysical inertia (triangle inequality broken by a little) to the
+  /// nearest physical one, with a warning; false: an InputError instead.
+  bool repairInertia = true;
+  /// Make the URDF's root a free base (a floating joint from a massless "world" link), for
+  /// descriptions whose root is the robot's body, as humanoid and mobile-base URDFs often are.
+  bool floatingBase = false;
+};
+
 /// Parses and checks a URDF. Throws InputError naming the file (and urdfdom's complaint).
-/// Missing or unreadable meshes become capsules between joint origins, with a warning.
+/// Collision meshes (STL, OBJ, VTP via Simbody's PolygonalMesh) become convex hulls with fitted
+/// spheres; missing or unreadable ones capsules between joint origins, with a warning.
 /// Massless moving links get a tiny inertia, with a warning.
-RobotDescription loadRobotDescription(const std::string& urdfPath);
+/// An unphysical inertia is repaired with a warning, or refused, as `options` say.
+RobotDescription loadRobotDescription(const std::string& urdfPath,
+                                      const RobotLoadOptions& options = {});
 
 /// The planners' kinematic model of a description, with the scenario's frame aliases.
 /// Throws InputError for an alias on an unknown link.

@@ -12,7 +12,7 @@ namespace relact {
 namespace internal {
 
 /// Bumped whenever the layout of anything in this SDK that crosses the plugin boundary changes.
-constexpr int SDK_ABI_VERSION = 2;
+constexpr int SDK_ABI_VERSION = 2;  // 2: worker-thread failure (ActivityInstance), floating base, World::floor
 
 /// Result of one guarded call into plugin code.
 struct Outcome {
