@@ -18,7 +18,7 @@ struct KernelSettings {
   double rateHz = 100.0;
   ClockMode clock = ClockMode::Lockstep;
   double timeout = 30.0;  ///< kernel seconds; <= 0 means none
-  int maxChainIterations = 1000;
+  int maxChainIterations = 0;  // 0: no cap; a looping rule set is stopped regardless
   /// Lockstep: wall seconds to hold simulated time for a worker before treating it as a
   /// background job.
   double workerWait = 5.0;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "relational/TupleTable.h"
+
 namespace relact::internal {
 
 namespace {
@@ -19,7 +21,10 @@ std::uint64_t hashBinding(std::uint32_t rule, const SymbolId* binding, std::uint
 }  // namespace
 
 ForwardChainer::ForwardChainer(RuleSet rules, int maxIterations)
-    : rules_(std::move(rules)), maxIterations_(maxIterations), fires_(rules_.size(), 0) {}
+    : rules_(std::move(rules)), maxIterations_(maxIterations), fires_(rules_.size(), 0) {
+  for (std::uint32_t r = 0; r < rules_.size(); ++r)
+    if (rules_.rules()[r].maxFires) cappedRules_.push_back(r);
+}
 
 void ForwardChainer::reset() {
   std::fill(fires_.begin(), fires_.end(), 0);
@@ -335,11 +340,25 @@ int ForwardChainer::fire(RelationalState& state, std::vector<std::string>& fired
   return firings;
 }
 
-void ForwardChainer::reportBound(RelationalState& state, const std::vector<std::string>& firedRules,
-                                 ChainResult& result) {
+std::uint64_t ForwardChainer::configurationHash(const RelationalState& state) const {
+  // The next step matches exactly the removed tuples and the added slots still live (collect()),
+  // so those, in order, are the pending part of the configuration.
+  std::uint64_t hash = state.tupleSetHash();
+  auto mix = [&hash](std::uint64_t term) { hash = (hash ^ term) * 0xff51afd7ed558ccdull; };
+  for (const JournalEntry& entry : journal_.entries) {
+    if (entry.op == ChangeOp::Remove)
+      mix(~hashTuple({journal_.ids.data() + entry.slot, entry.arity}));
+    else if (state.seqOf(entry.slot) == entry.seq)
+      mix(hashTuple(state.tupleOf(entry.slot)));
+  }
+  for (std::uint32_t r : cappedRules_) mix(std::uint64_t{r} << 32 | std::uint32_t(fires_[r]));
+  return hash ^ (hash >> 29);
+}
+
+void ForwardChainer::reportBound(RelationalState& state, std::string reason,
+                                 const std::vector<std::string>& firedRules, ChainResult& result) {
   result.fixpoint = false;
-  result.error = "ForwardChainer::run: no fixpoint after " + std::to_string(maxIterations_) +
-                 " iterations; rules that fired:";
+  result.error = "ForwardChainer::run: no fixpoint: " + std::move(reason) + ":";
   for (const std::string& name : firedRules) result.error += " " + name;
   // Drop the pending changes so that the oscillation stops until the state changes again.
   journal_.clear();
@@ -365,10 +384,16 @@ ChainResult ForwardChainer::run(RelationalState& state) {
   } else {
     state.takeJournal(journal_);
   }
-  std::vector<std::string> firedRules;
+  // Rules cannot make up symbols, so a run has finitely many configurations and one that does
+  // not terminate must revisit one: that, not the depth of a derivation, is what stops it.
+  CycleDetector cycle;
+  std::vector<std::string> firedRules;  // since the start, or since a loop became likely
   while (fresh || !journal_.empty()) {
-    if (result.iterations >= maxIterations_) {
-      reportBound(state, firedRules, result);
+    if (maxIterations_ > 0 && result.iterations >= maxIterations_) {
+      reportBound(state,
+                  "the cap of " + std::to_string(maxIterations_) +
+                      " iterations (kernel.max_chain_iterations) was reached; rules that fired",
+                  firedRules, result);
       return result;
     }
     ++result.iterations;
@@ -377,6 +402,18 @@ ChainResult ForwardChainer::run(RelationalState& state) {
     fresh = false;
     result.firings += fire(state, firedRules);
     state.takeJournal(journal_);
+    if (journal_.empty()) break;
+    CycleDetector::Verdict verdict = cycle.observe(configurationHash(state));
+    if (verdict == CycleDetector::Verdict::Candidate) {
+      firedRules.clear();  // from here, the rules of one period
+    } else if (verdict == CycleDetector::Verdict::Cycle) {
+      reportBound(state,
+                  "the rules loop, the same state recurs every " +
+                      std::to_string(cycle.period()) + " iterations (seen after " +
+                      std::to_string(result.iterations) + "); rules in the loop",
+                  firedRules, result);
+      return result;
+    }
   }
   return result;
 }

@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "relational/CycleDetector.h"
 #include "relational/RelationalState.h"
 #include "relational/RuleSet.h"
 
@@ -23,15 +24,16 @@ struct ChainResult {
   /// Chaining steps taken (each matches the changes of the step before).
   int iterations = 0;
   int firings = 0;
-  /// Set when the bound was exceeded; the state then holds `(error rules){ msg="..." }` too.
+  /// Set when the run looped or hit the cap; the state then holds `(error rules){ msg="..." }`.
   std::string error;
 };
 
 class ForwardChainer {
  public:
-  /// `maxIterations` bounds the chaining steps of one run(); a set that has not reached a
-  /// fixpoint by then is reported (an oscillating set never hangs the kernel).
-  explicit ForwardChainer(RuleSet rules, int maxIterations = 1000);
+  /// A run() that loops — its state and pending changes recur, so it would never reach a
+  /// fixpoint — is stopped and reported, however deep the derivation before the loop.
+  /// `maxIterations` > 0 also caps the chaining steps of one run(); 0: no cap.
+  explicit ForwardChainer(RuleSet rules, int maxIterations = 0);
 
   /// Chains to a fixpoint from the changes since the previous run() (from all facts on the first
   /// run or after reset()). One chainer per state: it consumes the state's journal.
@@ -103,14 +105,18 @@ class ForwardChainer {
   int fire(RelationalState& state, std::vector<std::string>& firedRules);
   /// Loads the tuple-table cells that activation `a`'s effects will probe.
   void prefetchEffects(const RelationalState& state, std::size_t a);
-  void reportBound(RelationalState& state, const std::vector<std::string>& firedRules,
-                   ChainResult& result);
+  /// Hash of what decides the next step: the set of tuples, the pending changes (in order) and
+  /// the firing counts of rules with max_fires.
+  std::uint64_t configurationHash(const RelationalState& state) const;
+  void reportBound(RelationalState& state, std::string reason,
+                   const std::vector<std::string>& firedRules, ChainResult& result);
 
   RuleSet rules_;
   int maxIterations_;
   std::vector<int> fires_;
   std::uint64_t compiledFor_ = 0;  // identity of the state the rules were compiled against
   std::vector<CompiledRule> compiled_;
+  std::vector<std::uint32_t> cappedRules_;  // rules with max_fires
   // Conditions by (predicate << 32 | arity); conditions whose predicate is a variable apart.
   std::unordered_map<std::uint64_t, std::vector<ConditionRef>> positiveIndex_, negativeIndex_;
   std::vector<ConditionRef> positiveAnyPredicate_, negativeAnyPredicate_;

@@ -109,6 +109,15 @@ bool sameExtras(const Fact* fact, const relact::Params& params, std::optional<do
   return sameValue && fact->params == params;
 }
 
+/// A tuple's term in the set hash: the table's hash mixed once more (splitmix64's finaliser), so
+/// that a sum of terms does not cancel structure the table hash keeps.
+std::uint64_t tupleSetTerm(IdSpan tuple) {
+  std::uint64_t h = hashTuple(tuple) + 0x9e3779b97f4a7c15ull;
+  h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+  h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+  return h ^ (h >> 31);
+}
+
 }  // namespace
 
 bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optional<double> value) {
@@ -135,6 +144,7 @@ bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optiona
   }
   link(slot);
   tuples_.insert(slot);
+  tupleSetHash_ += tupleSetTerm(tuple);
   if (journaling_) journal_.entries.push_back({ChangeOp::Add, slot, s.arity, s.seq});
   recordAdd(slot);
   return true;
@@ -207,6 +217,7 @@ bool RelationalState::removeTuple(IdSpan tuple) {
         {ChangeOp::Remove, static_cast<std::uint32_t>(journal_.ids.size()), s.arity, s.seq});
     journal_.ids.insert(journal_.ids.end(), tuple.begin(), tuple.end());
   }
+  tupleSetHash_ -= tupleSetTerm(tupleOf(slot));
   tuples_.erase(tupleOf(slot));
   unlink(slot);
   snapshotPending(slot);

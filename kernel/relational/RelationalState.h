@@ -129,6 +129,10 @@ class RelationalState {
   void takeJournal(Journal& into);
   /// Distinguishes state objects, for a rule engine that remembers which state it ran on.
   std::uint64_t identity() const { return identity_; }
+  /// An order-independent hash of the set of tuples (parameters and values not included): equal
+  /// sets have equal hashes, whatever the history. Kept up to date with each add and remove, so
+  /// the rule engine can see a state recur at the cost of one tuple hash per change.
+  std::uint64_t tupleSetHash() const { return tupleSetHash_; }
 
  private:
   static constexpr std::uint32_t kInlineArity = 3;
@@ -191,6 +195,7 @@ class RelationalState {
   bool journaling_ = false;
   Journal journal_;
   std::uint64_t nextSeq_ = 1;
+  std::uint64_t tupleSetHash_ = 0;  // sum of the tuples' set-hash terms (RelationalState.cpp)
   std::uint64_t identity_;
 };
 

@@ -154,20 +154,22 @@ rules:
   CHECK(!holds(state, "(moveerr runTrajectory)"));
 }
 
-TEST_CASE("an oscillating rule set hits the bound and is reported as an error fact") {
+TEST_CASE("an oscillating rule set is stopped within a few iterations, naming its rules") {
   RelationalState state;
   add(state, "(a)");
+  add(state, "(unrelated)");
   ForwardChainer chainer(rulesFromYaml(R"Y(
 rules:
+  - { name: start, if: ["(unrelated)"], then: ["(started)"] }
   - { name: flip, if: ["(a)"], then: ["(a)!", "(b)"] }
-  - { name: flop, if: ["(b)"], then: ["(b)!", "(a)"] })Y"),
-                         50);
+  - { name: flop, if: ["(b)"], then: ["(b)!", "(a)"] })Y"));  // the default settings
   ChainResult result = chainer.run(state);
   CHECK(!result.fixpoint);
-  CHECK(result.iterations == 50);
-  CHECK(result.firings == 50);
-  CHECK(result.error.find("no fixpoint after 50 iterations") != std::string::npos);
-  CHECK(result.error.find("flip") != std::string::npos);
+  CHECK(result.iterations <= 8);
+  CHECK(result.error.find("no fixpoint") != std::string::npos);
+  CHECK(result.error.find("recurs every 2 iterations") != std::string::npos);
+  CHECK(result.error.find("rules in the loop: flip flop") != std::string::npos);
+  CHECK(result.error.find("start") == std::string::npos);  // fired once, before the loop
   const Fact* error = state.find({"error", "rules"});
   REQUIRE(error);
   CHECK(error->params.string("msg") == result.error);
@@ -175,6 +177,84 @@ rules:
   ChainResult next = chainer.run(state);
   CHECK(next.fixpoint);
   CHECK(next.firings == 0);
+}
+
+TEST_CASE("a loop entered after a long derivation and with a long period is stopped too") {
+  // A token walks a chain of 2000 nodes, then circles a ring of 37 nodes forever.
+  RelationalState state;
+  const int chain = 2000, ring = 37;
+  for (int i = 0; i < chain; ++i)
+    add(state, "(next c" + std::to_string(i) + " c" + std::to_string(i + 1) + ")");
+  add(state, "(next c" + std::to_string(chain) + " r0)");
+  for (int i = 0; i < ring; ++i)
+    add(state, "(next r" + std::to_string(i) + " r" + std::to_string((i + 1) % ring) + ")");
+  add(state, "(at c0)");
+  ForwardChainer chainer(rulesFromYaml(R"Y(
+rules:
+  - { name: walk, vars: [X, Y], if: ["(at X)", "(next X Y)"], then: ["(at X)!", "(at Y)"] })Y"));
+  ChainResult result = chainer.run(state);
+  CHECK(!result.fixpoint);
+  CHECK(result.iterations > chain);
+  CHECK(result.iterations < 3 * (chain + ring));  // Brent: about 2 max(entry, period) + period
+  CHECK(result.error.find("recurs every 37 iterations") != std::string::npos);
+  CHECK(result.error.find("rules in the loop: walk") != std::string::npos);
+}
+
+TEST_CASE("a derivation of 10^5 sequential firings completes with the default settings") {
+  // Each firing retracts the token and asserts it one node on: 10^5 iterations of one firing.
+  RelationalState state;
+  state.setRecordChanges(false);
+  const int n = 100000;
+  std::vector<SymbolId> ids{state.intern("next"), 0, 0};
+  for (int i = 0; i < n; ++i) {
+    ids[1] = state.intern("n" + std::to_string(i));
+    ids[2] = state.intern("n" + std::to_string(i + 1));
+    state.addTuple({ids.data(), 3}, {}, std::nullopt);
+  }
+  add(state, "(at n0)");
+  ForwardChainer chainer(rulesFromYaml(R"Y(
+rules:
+  - { name: walk, vars: [X, Y], if: ["(at X)", "(next X Y)"], then: ["(at X)!", "(at Y)"] })Y"));
+  ChainResult result = chainer.run(state);
+  CHECK(result.fixpoint);
+  CHECK(result.error.empty());
+  CHECK(result.firings == n);
+  CHECK(result.iterations == n + 1);  // the last one finds nothing to do
+  CHECK(holds(state, "(at n100000)"));
+  CHECK(!holds(state, "(at n0)"));
+  CHECK(state.query({"at", "_"}).size() == 1);
+}
+
+TEST_CASE("kernel.max_chain_iterations > 0 still caps the iterations of one run") {
+  RelationalState state;
+  for (int i = 0; i < 100; ++i)
+    add(state, "(next n" + std::to_string(i) + " n" + std::to_string(i + 1) + ")");
+  add(state, "(at n0)");
+  ForwardChainer chainer(rulesFromYaml(R"Y(
+rules:
+  - { name: walk, vars: [X, Y], if: ["(at X)", "(next X Y)"], then: ["(at X)!", "(at Y)"] })Y"),
+                         50);
+  ChainResult result = chainer.run(state);
+  CHECK(!result.fixpoint);
+  CHECK(result.iterations == 50);
+  CHECK(result.firings == 50);
+  CHECK(result.error.find("the cap of 50 iterations") != std::string::npos);
+  CHECK(result.error.find("walk") != std::string::npos);
+  CHECK(holds(state, "(at n50)"));
+  REQUIRE(state.find({"error", "rules"}));
+}
+
+TEST_CASE("a loop bounded by max_fires is no loop: it ends by itself") {
+  RelationalState state;
+  add(state, "(a)");
+  ForwardChainer chainer(rulesFromYaml(R"Y(
+rules:
+  - { name: flip, if: ["(a)"], then: ["(a)!", "(b)"], max_fires: 40 }
+  - { name: flop, if: ["(b)"], then: ["(b)!", "(a)"] })Y"));
+  ChainResult result = chainer.run(state);
+  CHECK(result.fixpoint);
+  CHECK(result.firings == 80);
+  CHECK(holds(state, "(a)"));
 }
 
 TEST_CASE("a step re-checks each instance before it fires") {
