@@ -3,10 +3,16 @@
 //  (b) one fact added and removed, with a chaining run after each, in a state of 100 000 facts
 //      where no rule matches;
 //  (c) the closure again, also reading every change event's text and predicate (as the kernel
-//      does).
-// Usage: relational_bench [--repeats R] [--sizes 100,200,500,1000] [--no-clips] [--clips PATH]
+//      does);
+//  (d) whole processes, relact and CLIPS alternating: loading an original-format fact file of N
+//      facts, and a sequential retract-and-assert chain of N rule firings over it (wall time
+//      and peak resident memory of each process, from wait4's rusage).
+// Usage: relational_bench [--repeats R] [--sizes 100,200,500,1000] [--chains 100000,1000000]
+//                         [--processes-only] [--no-clips] [--clips PATH]
 // Pin it for stable numbers: taskset -c 0 relational_bench
 #include <malloc.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "relational/FactParser.h"
 #include "relational/ForwardChainer.h"
 #include "relational/RuleParser.h"
 
@@ -321,6 +328,142 @@ void benchOneFact(int stateSize, int operations, int repeats) {
               "remove + run (median)", median(removeMedians) * 1e6);
 }
 
+// ---- (d) whole processes: a fact file loaded, a sequential chain run -----------------------
+
+const char* kWalkRule = "Rule walk { X, Y, { (at X) (next X Y) } { (at X)! (at Y) } }\n";
+
+/// An original-format fact file (also a CLIPS load-facts file): a chain of n `next` facts and a
+/// token at its start.
+std::string writeChainFile(int n) {
+  std::string path = "/tmp/relact-bench-chain-" + std::to_string(getpid()) + "-" +
+                     std::to_string(n) + ".facts";
+  std::ofstream out(path);
+  for (int i = 0; i < n; ++i) out << "(next " << node(i) << " " << node(i + 1) << ")\n";
+  out << "(at " << node(0) << ")\n";
+  return path;
+}
+
+/// Child mode: load the file into a state (as the kernel loads a scenario's facts) and, if
+/// `chain`, run the walk rule with the default settings to its fixpoint.
+int processMode(const std::string& path, bool chain) {
+  RelationalState state;
+  for (const Fact& fact : loadFactFile(path)) state.add(fact);
+  double firings = 0;
+  if (chain) {
+    ForwardChainer chainer(parseRuleText(kWalkRule, "walk.g"));
+    ChainResult result = chainer.run(state);
+    if (!result.fixpoint) {
+      std::fprintf(stderr, "chain: %s\n", result.error.c_str());
+      return 1;
+    }
+    firings = result.firings;
+    state.takeChanges();
+  }
+  std::printf("FACTS %zu FIRINGS %.0f\n", state.size(), firings);
+  return 0;
+}
+
+struct ProcessSample {
+  double seconds = 0;
+  double peakMb = 0;  // ru_maxrss
+  std::string out;
+};
+
+/// Runs argv as a child process (it inherits this process's CPU pinning); false if it failed.
+bool runProcess(const std::vector<std::string>& args, ProcessSample& sample) {
+  int fds[2];
+  if (pipe(fds) != 0) return false;
+  auto start = Clock::now();
+  pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    dup2(fds[1], 1);
+    close(fds[0]);
+    close(fds[1]);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  sample.out.clear();
+  char buffer[4096];
+  for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) > 0;) sample.out.append(buffer, got);
+  close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid) return false;
+  sample.seconds = seconds(start);
+  sample.peakMb = usage.ru_maxrss / 1024.0;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/// A CLIPS script for the same work: load-facts, and (chain) the walk rule run to the end.
+std::string writeClipsScript(const std::string& factFile, bool chain) {
+  std::string path = factFile + (chain ? ".chain.clp" : ".load.clp");
+  std::ofstream out(path);
+  if (chain) out << "(defrule walk ?f <- (at ?x) (next ?x ?y) => (retract ?f) (assert (at ?y)))\n";
+  out << "(load-facts \"" << factFile << "\")\n";
+  if (chain) out << "(run)\n";
+  out << "(printout t \"FACTS \" (length$ (get-fact-list)) crlf)\n(exit)\n";
+  return path;
+}
+
+void benchProcesses(const std::vector<int>& sizes, int repeats, const std::string& clips,
+                    bool useClips) {
+  std::printf(
+      "\n(d) whole processes (median of %d, alternating relact and CLIPS): load an "
+      "original-format fact file of N facts; then also run a sequential retract-and-assert "
+      "chain of N firings on it (default settings)\n",
+      repeats);
+  std::printf("%8s %6s | %9s %8s | %9s %8s | %7s %6s\n", "N", "work", "relact s", "peak MB",
+              "CLIPS s", "peak MB", "time x", "mem x");
+  std::string self = "/proc/" + std::to_string(getpid()) + "/exe";
+  if (char* resolved = realpath(self.c_str(), nullptr)) {  // the children run from /tmp paths too
+    self = resolved;
+    std::free(resolved);
+  }
+  for (int n : sizes) {
+    std::string file = writeChainFile(n);
+    for (bool chain : {false, true}) {
+      std::string script = writeClipsScript(file, chain);
+      std::vector<double> ours, oursMb, theirs, theirsMb;
+      bool clipsOk = useClips;
+      for (int r = 0; r < repeats; ++r) {
+        ProcessSample sample;
+        if (!runProcess({self, chain ? "--process-chain" : "--process-load", file}, sample) ||
+            sample.out.find("FACTS " + std::to_string(n + 1)) == std::string::npos ||
+            (chain && sample.out.find("FIRINGS " + std::to_string(n)) == std::string::npos)) {
+          std::fprintf(stderr, "(d): the relact child for n=%d failed: %s\n", n,
+                       sample.out.c_str());
+          std::exit(1);
+        }
+        ours.push_back(sample.seconds);
+        oursMb.push_back(sample.peakMb);
+        if (clipsOk && (clipsOk = runProcess({clips, "-f2", script}, sample) &&
+                                  // CLIPS 6.30 counts its (initial-fact) too
+                                  sample.out.find("FACTS " + std::to_string(n + 2)) !=
+                                      std::string::npos)) {
+          theirs.push_back(sample.seconds);
+          theirsMb.push_back(sample.peakMb);
+        }
+      }
+      std::remove(script.c_str());
+      double t = median(ours), m = median(oursMb);
+      std::printf("%8d %6s | %9.3f %8.1f |", n, chain ? "chain" : "load", t, m);
+      if (clipsOk) {
+        double c = median(theirs), cm = median(theirsMb);
+        std::printf(" %9.3f %8.1f | %6.2fx %5.2fx\n", c, cm, c / t, cm / m);
+      } else {
+        std::printf(" %9s %8s | %7s %6s\n", "-", "-", "-", "-");
+      }
+      std::fflush(stdout);
+    }
+    std::remove(file.c_str());
+  }
+}
+
 std::vector<int> parseSizes(const std::string& text) {
   std::vector<int> sizes;
   std::stringstream in(text);
@@ -333,17 +476,24 @@ std::vector<int> parseSizes(const std::string& text) {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes{100, 200, 500, 1000};
+  std::vector<int> chains{100000, 1000000};
   int repeats = 5;
   std::string clips = "/usr/bin/clips";
-  bool useClips = true;
+  bool useClips = true, processesOnly = false;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "--repeats" && i + 1 < argc)
       repeats = std::stoi(argv[++i]);
     else if (arg == "--sizes" && i + 1 < argc)
       sizes = parseSizes(argv[++i]);
+    else if (arg == "--chains" && i + 1 < argc)
+      chains = parseSizes(argv[++i]);
+    else if ((arg == "--process-load" || arg == "--process-chain") && i + 1 < argc)
+      return processMode(argv[i + 1], arg == "--process-chain");
     else if (arg == "--clips" && i + 1 < argc)
       clips = argv[++i];
+    else if (arg == "--processes-only")
+      processesOnly = true;
     else if (arg == "--no-clips")
       useClips = false;
     else if (arg == "--single" && i + 1 < argc) {  // one timed closure, for closureOursFresh
@@ -356,8 +506,8 @@ int main(int argc, char** argv) {
       return 0;
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--repeats R] [--sizes 100,200,500,1000] [--no-clips] "
-                   "[--clips PATH]\n",
+                   "usage: %s [--repeats R] [--sizes 100,200,500,1000] "
+                   "[--chains 100000,1000000] [--processes-only] [--no-clips] [--clips PATH]\n",
                    argv[0]);
       return 2;
     }
@@ -367,7 +517,10 @@ int main(int argc, char** argv) {
                 clips.c_str());
     useClips = false;
   }
-  benchClosure(sizes, repeats, clips, useClips);
-  benchOneFact(100000, 20000, repeats);
+  if (!processesOnly) {
+    benchClosure(sizes, repeats, clips, useClips);
+    benchOneFact(100000, 20000, repeats);
+  }
+  benchProcesses(chains, repeats, clips, useClips);
   return 0;
 }
