@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <unordered_map>
+#include <vector>
 
 #include "relational/StableArray.h"
 
@@ -25,8 +25,20 @@ class SymbolTable {
   std::size_t size() const { return names_.size(); }
 
  private:
-  StableArray<std::string> names_;  // the strings (and the views into them) stay in place
-  std::unordered_map<std::string_view, SymbolId> ids_;
+  // Open addressing, linear probing, at most half full: one 8-byte cell per two slots instead of
+  // a heap node per symbol (a fact file of 10^5 facts interns about as many symbols, and the
+  // node map's allocations and pointer chasing were a quarter of loading it).
+  struct Cell {
+    SymbolId id = kNoSymbol;  // kNoSymbol: empty
+    std::uint32_t tag = 0;    // the hash's high half: most mismatches skip the string compare
+  };
+  static std::uint64_t hashOf(std::string_view text);
+  /// The cell holding `text`, or the empty cell where it would go. cells_ must not be empty.
+  std::size_t probe(std::string_view text, std::uint64_t hash) const;
+  void grow();
+
+  StableArray<std::string> names_;  // the strings stay in place
+  std::vector<Cell> cells_;         // size a power of two
 };
 
 }  // namespace relact::internal
