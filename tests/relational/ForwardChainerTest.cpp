@@ -168,7 +168,9 @@ rules:
   CHECK(result.iterations <= 8);
   CHECK(result.error.find("no fixpoint") != std::string::npos);
   CHECK(result.error.find("recurs every 2 iterations") != std::string::npos);
-  CHECK(result.error.find("rules in the loop: flip flop") != std::string::npos);
+  CHECK(result.error ==
+        "ForwardChainer::run: no fixpoint: the rules loop, the same state recurs every 2 "
+        "iterations (seen after 6); rules in the loop: flip flop");  // as docs/facts-and-rules.md
   CHECK(result.error.find("start") == std::string::npos);  // fired once, before the loop
   const Fact* error = state.find({"error", "rules"});
   REQUIRE(error);
