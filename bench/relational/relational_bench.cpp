@@ -335,8 +335,8 @@ const char* kWalkRule = "Rule walk { X, Y, { (at X) (next X Y) } { (at X)! (at Y
 /// An original-format fact file (also a CLIPS load-facts file): a chain of n `next` facts and a
 /// token at its start.
 std::string writeChainFile(int n) {
-  std::string path = "/tmp/relact-bench-chain-" + std::to_string(getpid()) + "-" +
-                     std::to_string(n) + ".facts";
+  std::string path =
+      "/tmp/relact-bench-chain-" + std::to_string(getpid()) + "-" + std::to_string(n) + ".facts";
   std::ofstream out(path);
   for (int i = 0; i < n; ++i) out << "(next " << node(i) << " " << node(i + 1) << ")\n";
   out << "(at " << node(0) << ")\n";
@@ -389,7 +389,8 @@ bool runProcess(const std::vector<std::string>& args, ProcessSample& sample) {
   close(fds[1]);
   sample.out.clear();
   char buffer[4096];
-  for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) > 0;) sample.out.append(buffer, got);
+  for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) > 0;)
+    sample.out.append(buffer, got);
   close(fds[0]);
   int status = 0;
   rusage usage{};
@@ -441,10 +442,10 @@ void benchProcesses(const std::vector<int>& sizes, int repeats, const std::strin
         }
         ours.push_back(sample.seconds);
         oursMb.push_back(sample.peakMb);
-        if (clipsOk && (clipsOk = runProcess({clips, "-f2", script}, sample) &&
-                                  // CLIPS 6.30 counts its (initial-fact) too
-                                  sample.out.find("FACTS " + std::to_string(n + 2)) !=
-                                      std::string::npos)) {
+        if (clipsOk &&
+            (clipsOk = runProcess({clips, "-f2", script}, sample) &&
+                       // CLIPS 6.30 counts its (initial-fact) too
+                       sample.out.find("FACTS " + std::to_string(n + 2)) != std::string::npos)) {
           theirs.push_back(sample.seconds);
           theirsMb.push_back(sample.peakMb);
         }

@@ -408,9 +408,9 @@ ChainResult ForwardChainer::run(RelationalState& state) {
       firedRules.clear();  // from here, the rules of one period
     } else if (verdict == CycleDetector::Verdict::Cycle) {
       reportBound(state,
-                  "the rules loop, the same state recurs every " +
-                      std::to_string(cycle.period()) + " iterations (seen after " +
-                      std::to_string(result.iterations) + "); rules in the loop",
+                  "the rules loop, the same state recurs every " + std::to_string(cycle.period()) +
+                      " iterations (seen after " + std::to_string(result.iterations) +
+                      "); rules in the loop",
                   firedRules, result);
       return result;
     }

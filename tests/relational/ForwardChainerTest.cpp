@@ -171,7 +171,7 @@ rules:
   CHECK(result.error ==
         "ForwardChainer::run: no fixpoint: the rules loop, the same state recurs every 2 "
         "iterations (seen after 6); rules in the loop: flip flop");  // as docs/facts-and-rules.md
-  CHECK(result.error.find("start") == std::string::npos);  // fired once, before the loop
+  CHECK(result.error.find("start") == std::string::npos);            // fired once, before the loop
   const Fact* error = state.find({"error", "rules"});
   REQUIRE(error);
   CHECK(error->params.string("msg") == result.error);
