@@ -8,7 +8,8 @@ build="${1:-$here/build}"
 packages=(cmake g++ make pkg-config ccache
   libeigen3-dev libsimbody-dev liburdfdom-dev libyaml-cpp-dev
   libboost-dev libboost-filesystem-dev doctest-dev libbenchmark-dev
-  clips coinor-libipopt-dev libreadline-dev pybind11-dev python3-dev)
+  clips coinor-libipopt-dev libreadline-dev pybind11-dev python3-dev
+  clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "cli/ActivityInputCheck.h"
 #include "cli/ScenarioOptions.h"
 #include "common/InputError.h"
 #include "core/EventLog.h"
@@ -97,6 +98,11 @@ int checkCommand(const CommandLine& cl) {
     for (const PluginError& e : kernel.pluginRefusals())
       std::fprintf(stderr, "relact: %s\n", e.what());
     if (!kernel.pluginRefusals().empty()) return kExitInvalid;
+    const std::vector<std::string> inputProblems =
+        checkActivityInputs(scenario, options.outputDir, kernel.world());
+    for (const std::string& problem : inputProblems)
+      std::fprintf(stderr, "relact: %s\n", problem.c_str());
+    if (!inputProblems.empty()) return kExitInvalid;
     std::printf("%s: valid (%zu facts, %zu rules, %zu events)\n", scenario.file.c_str(),
                 scenario.facts.size(), scenario.rules.size(), scenario.events.size());
     return kExitGoal;

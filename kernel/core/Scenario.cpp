@@ -59,9 +59,14 @@ class ScenarioReader {
       else yaml_.fail(node["clock"], "kernel.clock must be 'lockstep' or 'realtime', not '" + c + "'");
     }
     if (node["timeout"]) k.timeout = yaml_.number(node["timeout"], "kernel.timeout");
-    if (node["max_chain_iterations"])
-      k.maxChainIterations =
-          static_cast<int>(yaml_.number(node["max_chain_iterations"], "kernel.max_chain_iterations"));
+    if (node["max_chain_iterations"]) {
+      const double n = yaml_.number(node["max_chain_iterations"], "kernel.max_chain_iterations");
+      // Checked before the conversion: a double outside int's range does not convert.
+      if (!(n >= 1 && n <= 1e9) || n != static_cast<int>(n))
+        yaml_.fail(node["max_chain_iterations"],
+                   "kernel.max_chain_iterations must be an integer in [1, 1000000000]");
+      k.maxChainIterations = static_cast<int>(n);
+    }
     if (node["worker_wait"]) k.workerWait = yaml_.number(node["worker_wait"], "kernel.worker_wait");
     return k;
   }

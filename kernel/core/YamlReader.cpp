@@ -1,7 +1,9 @@
 #include "core/YamlReader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <yaml-cpp/depthguard.h>
 
 namespace relact::internal {
 
@@ -10,6 +12,10 @@ YAML::Node YamlReader::loadFile() const {
     return YAML::LoadFile(file_);
   } catch (const YAML::BadFile&) {
     throw InputError(file_, 0, 0, "cannot read the file");
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp stops at its depth limit with the message "bad file", which misleads.
+    throw InputError(file_, e.mark.line + 1, e.mark.column + 1,
+                     "YAML nested too deeply (more than " + std::to_string(e.depth()) + " levels)");
   } catch (const YAML::Exception& e) {
     throw InputError(file_, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
   }
@@ -46,11 +52,16 @@ void YamlReader::expectSequence(const YAML::Node& node, const std::string& what)
 
 double YamlReader::number(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, what + " must be a number");
+  double value = 0;
   try {
-    return node.as<double>();
+    value = node.as<double>();
   } catch (const YAML::Exception&) {
     fail(node, what + " must be a number, not '" + node.Scalar() + "'");
   }
+  // .nan and .inf are YAML numbers, but no setting of a scenario means them.
+  if (!std::isfinite(value))
+    fail(node, what + " must be a finite number, not '" + node.Scalar() + "'");
+  return value;
 }
 
 bool YamlReader::boolean(const YAML::Node& node, const std::string& what) const {

@@ -451,7 +451,16 @@ SimWorld::~SimWorld() = default;
 std::unique_ptr<SimWorld> SimWorld::create(const WorldSpec& spec) {
   auto impl = std::make_unique<Impl>();
   impl->spec = spec;
-  impl->build();
+  try {
+    impl->build();
+  } catch (const SimTK::Exception::Base& e) {
+    // Simbody checks what the readers let through (e.g. an inertia that is not finite); its
+    // message spans lines: one line here, naming the scenario.
+    std::istringstream lines(e.getMessageText());
+    std::string message, word;
+    while (lines >> word) message += (message.empty() ? "" : " ") + word;
+    throw InputError(spec.scenarioFile, 0, 0, "Simbody cannot build this world: " + message);
+  }
   return std::unique_ptr<SimWorld>(new SimWorld(std::move(impl)));
 }
 

@@ -12,6 +12,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDefaultDensity = 1000.0;  // kg/m^3, water: a plausible default for props
+// Beyond 10 km an object's inertia (mass times size squared) overflows to inf and Simbody
+// refuses the model; no scene a robot works in is that large.
+constexpr double kMaxExtent = 1e4;  // m
+const char* const kMaxExtentText = "must be at most 10000 m";
 
 class Parser {
  public:
@@ -47,11 +51,16 @@ class Parser {
 
   double number(const YAML::Node& node, const std::string& what) const {
     if (!node.IsScalar()) fail(node, what + " must be a number");
+    double value = 0;
     try {
-      return node.as<double>();
+      value = node.as<double>();
     } catch (const YAML::Exception&) {
       fail(node, what + " must be a number, not '" + node.Scalar() + "'");
     }
+    // .nan and .inf are YAML numbers; in a pose, size or gain they only poison the simulation.
+    if (!std::isfinite(value))
+      fail(node, what + " must be a finite number, not '" + node.Scalar() + "'");
+    return value;
   }
 
   double positive(const YAML::Node& node, const std::string& what) const {
@@ -179,14 +188,17 @@ relact::Shape parseShape(const Parser& p, const YAML::Node& node, const std::str
     if (!node["size"]) p.fail(node, what + ": a box needs 'size: [x, y, z]'");
     shape.type = ShapeType::Box;
     shape.size = p.vector3(node["size"], what + ".size");
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 3; ++i) {
       if (!(shape.size[i] > 0)) p.fail(node["size"][i], what + ".size must be positive");
+      if (shape.size[i] > kMaxExtent) p.fail(node["size"][i], what + ".size " + kMaxExtentText);
+    }
   } else if (type == "sphere") {
     p.checkKeys(node, what + " (sphere)",
                 {"name", "shape", "radius", "pos", "rpy", "fixed", "mass"});
     if (!node["radius"]) p.fail(node, what + ": a sphere needs a 'radius'");
     shape.type = ShapeType::Sphere;
     shape.radius = p.positive(node["radius"], what + ".radius");
+    if (shape.radius > kMaxExtent) p.fail(node["radius"], what + ".radius " + kMaxExtentText);
   } else if (type == "cylinder") {
     p.checkKeys(node, what + " (cylinder)",
                 {"name", "shape", "radius", "length", "pos", "rpy", "fixed", "mass"});
@@ -195,6 +207,8 @@ relact::Shape parseShape(const Parser& p, const YAML::Node& node, const std::str
     shape.type = ShapeType::Cylinder;
     shape.radius = p.positive(node["radius"], what + ".radius");
     shape.length = p.positive(node["length"], what + ".length");
+    if (shape.radius > kMaxExtent) p.fail(node["radius"], what + ".radius " + kMaxExtentText);
+    if (shape.length > kMaxExtent) p.fail(node["length"], what + ".length " + kMaxExtentText);
   } else {
     p.fail(node["shape"],
            what + ": unknown shape '" + type + "' (expected box, sphere or cylinder)");

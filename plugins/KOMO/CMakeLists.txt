@@ -7,7 +7,7 @@ target_include_directories(komo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(komo_core PUBLIC relact::sdk yaml-cpp)
 set_target_properties(komo_core PROPERTIES CXX_VISIBILITY_PRESET hidden
                                            VISIBILITY_INLINES_HIDDEN ON)
-target_compile_options(komo_core PRIVATE -fno-gnu-unique)
+target_compile_options(komo_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
 
 relact_add_activity(KOMO SOURCES src/KomoActivity.cpp LIBRARIES komo_core)
 

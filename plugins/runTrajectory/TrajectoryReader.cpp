@@ -25,6 +25,24 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+/// A message quotes the file's text: line breaks and controls are escaped (\r, \x1b) so that
+/// the message stays one line.
+std::string oneLine(const std::string& text) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if ((c < 0x20 && c != '\t') || c == 0x7f)
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    else
+      out += static_cast<char>(c);
+  }
+  return out;
+}
+
 bool parseNumber(const std::string& word, double* value) {
   const char* begin = word.c_str();
   char* end = nullptr;
@@ -57,8 +75,10 @@ void Trajectory::sample(double s, Eigen::VectorXd& qOut, Eigen::VectorXd& qdotOu
 Trajectory readTrajectory(const std::string& path, const std::vector<std::string>& expectedJoints) {
   std::ifstream in(path);
   if (!in) throw FileException(path + ": cannot open the trajectory file (missing or unreadable)");
-  auto fail = [&](int line, const std::string& what) {
-    throw FileException(path + ":" + std::to_string(line) + ": " + what);
+  // file:line:column (column 1 for a problem with the whole line); one line of text.
+  auto fail = [&](int line, const std::string& what, std::size_t column = 1) {
+    throw FileException(
+        oneLine(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what));
   };
 
   Trajectory traj;
@@ -98,9 +118,13 @@ Trajectory readTrajectory(const std::string& path, const std::vector<std::string
                        std::to_string(n) + " joints), got " + std::to_string(words.size()));
     double time = 0;
     Eigen::VectorXd q(static_cast<Eigen::Index>(n));
+    std::size_t wordEnd = 0;
     for (std::size_t k = 0; k < words.size(); ++k) {
+      const std::size_t wordStart = line.find(words[k], wordEnd);
+      wordEnd = wordStart + words[k].size();
       double value = 0;
-      if (!parseNumber(words[k], &value)) fail(lineNo, "'" + words[k] + "' is not a finite number");
+      if (!parseNumber(words[k], &value))
+        fail(lineNo, "'" + words[k] + "' is not a finite number", wordStart + 1);
       if (k == 0)
         time = value;
       else

@@ -4,16 +4,40 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 namespace relact::komo {
 
+namespace {
+/// Keys and values in a message are the user's text: line breaks and controls are escaped
+/// (\n, \x1b) so that the message stays one line.
+std::string oneLine(const std::string& text) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if ((c < 0x20 && c != '\t') || c == 0x7f)
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    else
+      out += static_cast<char>(c);
+  }
+  return out;
+}
+}  // namespace
+
 SpecsError::SpecsError(const std::string& file, int line, const std::string& key,
-                       const std::string& what)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                         (key.empty() ? std::string() : "key '" + key + "': ") + what),
+                       const std::string& what, int column)
+    : std::runtime_error(
+          oneLine(file + (line > 0 ? ":" + std::to_string(line) : std::string()) +
+                  (line > 0 && column > 0 ? ":" + std::to_string(column) : std::string()) + ": " +
+                  (key.empty() ? std::string() : "key '" + key + "': ") + what)),
       key_(key),
       line_(line) {}
 
@@ -26,8 +50,9 @@ struct Node {
   const std::string& file;
 
   int line() const { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+  int column() const { return node.Mark().column >= 0 ? node.Mark().column + 1 : 0; }
   [[noreturn]] void fail(const std::string& what) const {
-    throw SpecsError(file, line(), path, what);
+    throw SpecsError(file, line(), path, what, column());
   }
   Node child(const std::string& key) const {
     return {node[key], path.empty() ? key : path + "." + key, file};
@@ -46,11 +71,14 @@ struct Node {
   }
   double number() const {
     if (!node.IsScalar()) fail("expected a number");
+    double v = 0;
     try {
-      return node.as<double>();
+      v = node.as<double>();
     } catch (const YAML::Exception&) {
       fail("expected a number, got '" + node.Scalar() + "'");
     }
+    if (!std::isfinite(v)) fail("expected a finite number, got '" + node.Scalar() + "'");
+    return v;
   }
   double positive() const {
     double v = number();
@@ -64,7 +92,10 @@ struct Node {
   }
   int integer() const {
     double v = number();
-    if (v != static_cast<int>(v)) fail("expected an integer");
+    // Range first: converting a double outside int's range is undefined behaviour.
+    if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()) ||
+        v != std::floor(v))
+      fail("expected an integer, got '" + node.Scalar() + "'");
     return static_cast<int>(v);
   }
   std::string string() const {
@@ -176,7 +207,7 @@ Specs parseSpecs(const std::string& yaml, const std::string& file) {
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw SpecsError(file, e.mark.line + 1, "", "not valid YAML: " + e.msg);
+    throw SpecsError(file, e.mark.line + 1, "", "not valid YAML: " + e.msg, e.mark.column + 1);
   }
   Node top{root, "", file};
   top.requireKeys({"T", "duration", "k", "output", "objectives", "constraints", "smoothness_weight",

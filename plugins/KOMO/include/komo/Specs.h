@@ -8,10 +8,11 @@
 
 namespace relact::komo {
 
-/// An invalid specs file: names the file, the key and the YAML line.
+/// An invalid specs file: names the file, the key and the YAML line and column (one line).
 class SpecsError : public std::runtime_error {
  public:
-  SpecsError(const std::string& file, int line, const std::string& key, const std::string& what);
+  SpecsError(const std::string& file, int line, const std::string& key, const std::string& what,
+             int column = 0);
   const std::string& key() const { return key_; }
   int line() const { return line_; }
 

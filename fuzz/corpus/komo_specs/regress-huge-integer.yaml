@@ -1,0 +1,4 @@
+T: 1e20
+duration: 1
+objectives:
+  - { type: rest }

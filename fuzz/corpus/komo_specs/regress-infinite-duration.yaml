@@ -1,0 +1,4 @@
+T: 10
+duration: .inf
+objectives:
+  - { type: rest }

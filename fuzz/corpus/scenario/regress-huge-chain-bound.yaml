@@ -1,0 +1,2 @@
+name: x
+kernel: { max_chain_iterations: 1e300 }

@@ -1,0 +1,3 @@
+name: bad_event
+events:
+  - { at: 1.0 }

@@ -1,0 +1,4 @@
+name: bad_fact
+facts:
+  - "(on a b)"
+  - "(on a b"

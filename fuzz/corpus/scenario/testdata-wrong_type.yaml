@@ -1,0 +1,3 @@
+name: wrong_type
+kernel:
+  rate_hz: fast

@@ -1,0 +1,3 @@
+name: bad_fact
+facts:
+  - "(conv KOMO"

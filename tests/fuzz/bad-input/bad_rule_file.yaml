@@ -1,0 +1,2 @@
+name: bad_rule_file
+rules_files: [bad.g]

@@ -1,0 +1,4 @@
+T: many
+duration: 2.0
+objectives:
+  - { type: rest }

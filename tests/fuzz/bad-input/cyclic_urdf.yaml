@@ -1,0 +1,3 @@
+name: cyclic_urdf
+world:
+  robot: { urdf: cyclic.urdf }

@@ -1,0 +1,3 @@
+name: empty_robot
+world:
+  robot: {}

@@ -1,0 +1,3 @@
+name: empty_urdf
+world:
+  robot: { urdf: empty.urdf }

@@ -1,0 +1,2 @@
+name: wrong_type
+kernel: { rate_hz: fast }
