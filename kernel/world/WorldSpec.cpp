@@ -40,7 +40,9 @@ class Parser {
   void checkKeys(const YAML::Node& node, const std::string& what,
                  const std::set<std::string>& allowed) const {
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      // A list or map as a key (`{ [1, 2]: 3 }`) has no name: as<std::string> would throw.
+      if (!entry.first.IsScalar()) fail(entry.first, "a key in " + what + " must be a plain name");
+      const std::string key = entry.first.Scalar();
       if (allowed.count(key)) continue;
       std::string list;
       for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;

@@ -75,6 +75,14 @@ TEST_SUITE("fuzz.regressions") {
           "s.yaml:5:1: key 'constrai\\nts': unknown key");
   }
 
+  TEST_CASE("KOMO specs and world: a list as a key is an error, not a yaml-cpp exception") {
+    CHECK(specsError(kSpecsHead + "[1, 2]: 3\n") == "s.yaml:5:1: a key must be a plain name");
+    CHECK(specsError("T: 10\nduration: 1\nobjectives:\n  - { type: reach, target, [1, 2, 3] }\n") ==
+          "s.yaml:4:28: key 'objectives[0]': a key must be a plain name");
+    CHECK(worldError("objects: []\n[1, 2]: 3\n") ==
+          "w.yaml:2:1: a key in world must be a plain name");
+  }
+
   TEST_CASE("KOMO specs: an integer beyond int's range is an error, not a conversion") {
     CHECK(specsError("T: 1e20\nduration: 1\nobjectives:\n  - { type: rest }\n") ==
           "s.yaml:1:4: key 'T': expected an integer, got '1e20'");

@@ -62,7 +62,9 @@ struct Node {
   void requireKeys(const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail("expected a mapping");
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      // A list or map as a key (`{ [1, 2]: 3 }`) has no name: as<std::string> would throw.
+      if (!kv.first.IsScalar()) Node{kv.first, path, file}.fail("a key must be a plain name");
+      const std::string key = kv.first.Scalar();
       if (!allowed.count(key)) {
         Node bad{kv.first, path.empty() ? key : path + "." + key, file};
         bad.fail("unknown key");

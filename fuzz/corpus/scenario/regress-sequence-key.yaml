@@ -1,0 +1,4 @@
+name: x
+world:
+  objects: []
+  [1, 2]: 3
