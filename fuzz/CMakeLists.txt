@@ -22,12 +22,17 @@ if(RELACT_FUZZ)
       RELACT_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     add_dependencies(fuzz_all fuzz_${target})
-    # The smoke run of the test suite: a fixed seed, 20000 inputs, new ones into a scratch
-    # folder so the saved corpus only grows by hand (fuzz/run.sh).
+    # The smoke run of the test suite: a fixed seed, 20000 inputs (2000 where every input
+    # builds a Simbody world: about 60 a second), new ones into a scratch folder so that the
+    # saved corpus only grows by hand (fuzz/run.sh).
+    set(runs 20000)
+    if(target STREQUAL "scenario" OR target STREQUAL "urdf")
+      set(runs 2000)
+    endif()
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})
     add_test(NAME fuzz.smoke.${target}
       COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-        sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" -seed=1 -runs=20000 -timeout=20 -rss_limit_mb=2048 -artifact_prefix='${scratch}/' '${scratch}' '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}'"
+        sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" -seed=1 -runs=${runs} -timeout=20 -rss_limit_mb=2048 -artifact_prefix='${scratch}/' '${scratch}' '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}'"
         $<TARGET_FILE:fuzz_${target}>)
     set_tests_properties(fuzz.smoke.${target} PROPERTIES LABELS fuzz)
   endforeach()

@@ -5,7 +5,8 @@
 #   scripts/sanitize.sh fuzz [CTEST_ARGS...]   the fuzz targets' smoke runs (clang-14), build-fuzz
 # Configures the tree if needed, builds it, runs ctest with the sanitizer set to stop at the
 # first report (a report fails the test that caused it). RELACT_SANITIZE_BUILD_DIR overrides the
-# tree; extra ctest arguments (e.g. -R kernel, -E python) pass through.
+# tree; extra ctest arguments (e.g. -R kernel, -E python) pass through; RELACT_SANITIZE_TARGETS
+# builds only the named targets.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 kind="${1:-}"
@@ -37,5 +38,6 @@ case "$kind" in
     exit 2
     ;;
 esac
-cmake --build "$build" -j"$jobs"
+# RELACT_SANITIZE_TARGETS limits the build to some targets (CI's subset, scripts/test.sh).
+cmake --build "$build" -j"$jobs" ${RELACT_SANITIZE_TARGETS:+--target $RELACT_SANITIZE_TARGETS}
 exec ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 "$@"
