@@ -30,6 +30,7 @@ if(RELACT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
+  enable_testing()  # the targets' smoke runs (fuzz/CMakeLists.txt), also without the suites
 endif()
 if(RELACT_TSAN AND RELACT_ASAN)
   message(FATAL_ERROR "RELACT_TSAN and RELACT_ASAN cannot be combined")

@@ -32,6 +32,7 @@ if(RELACT_FUZZ)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/smoke/${target})
     add_test(NAME fuzz.smoke.${target}
       COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+        LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
         sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec \"$0\" -seed=1 -runs=${runs} -timeout=20 -rss_limit_mb=2048 -artifact_prefix='${scratch}/' '${scratch}' '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}'"
         $<TARGET_FILE:fuzz_${target}>)
     set_tests_properties(fuzz.smoke.${target} PROPERTIES LABELS fuzz)

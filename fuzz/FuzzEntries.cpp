@@ -168,7 +168,8 @@ int scenario(const std::uint8_t* data, std::size_t size) {
     Kernel kernel(options);
     kernel.load(s);
   } catch (const InputError& e) {
-    checkMessage(e.what(), g_files.scenario);
+    // The scenario, or a file it names (a URDF, a rule file): always a path first.
+    checkMessage(e.what(), "/");
   }
   return 0;
 }

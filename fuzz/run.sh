@@ -28,6 +28,7 @@ work="$build/fuzz-work/$target"
 artifacts="$build/fuzz-artifacts/$target"
 mkdir -p "$work" "$artifacts"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp}"  # urdfdom's own leak
 exec nice -n "${RELACT_FUZZ_NICE:-15}" "$build/bin/fuzz_$target" -runs="$runs" -timeout=20 \
   -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" \
   "$work" "$here/fuzz/corpus/$target"
