@@ -116,7 +116,7 @@ int factText(const std::uint8_t* data, std::size_t size) {
     checkMessage(e.what(), file);
     return 0;
   }
-  // SPEC: printing a parsed fact and parsing it again gives the same fact.
+  // The fact syntax promises: printing a parsed fact and parsing it again gives the same fact.
   for (const Fact& f : facts) {
     const std::string printed = toString(f);
     Fact again;
