@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/RecordOption.h"
+#include "cli/ActivityInputCheck.h"
 #include "cli/ScenarioOptions.h"
 #include "cli/ShellTimelineFilter.h"
 #include "common/InputError.h"
@@ -138,6 +139,11 @@ int checkCommand(const CommandLine& cl) {
                    error ? "" : "warning: ", scenario.file.c_str(), f.c_str());
     }
     if (invalid) return kExitInvalid;
+    const std::vector<std::string> inputProblems =
+        checkActivityInputs(scenario, options.outputDir, kernel.world());
+    for (const std::string& problem : inputProblems)
+      std::fprintf(stderr, "relact: %s\n", problem.c_str());
+    if (!inputProblems.empty()) return kExitInvalid;
     std::printf("%s: valid (%zu facts, %zu rules, %zu events)\n", scenario.file.c_str(),
                 scenario.facts.size(), scenario.rules.size(), scenario.events.size());
     return kExitGoal;
