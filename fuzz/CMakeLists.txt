@@ -7,9 +7,8 @@ target_include_directories(relact_fuzz_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(relact_fuzz_entries PUBLIC relact::kernel komo_core)
 
 # One target per input kind; each has a seed corpus in corpus/<target>/.
-set(RELACT_FUZZ_TARGETS fact_text rules_yaml rules_original scenario urdf komo_specs trajectory)
-# PLANNING DOMAIN (.g) TARGET: append planning_domain here once kernel/planning/ has its reader
-# (and its entry in FuzzEntries.cpp and a seed corpus in corpus/planning_domain/).
+set(RELACT_FUZZ_TARGETS fact_text rules_yaml rules_original scenario urdf komo_specs trajectory
+  planning_domain)
 set(RELACT_FUZZ_TARGETS ${RELACT_FUZZ_TARGETS} PARENT_SCOPE)
 set(RELACT_FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus PARENT_SCOPE)
 

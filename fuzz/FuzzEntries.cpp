@@ -16,6 +16,8 @@
 #include "core/Kernel.h"
 #include "core/Scenario.h"
 #include "komo/Specs.h"
+#include "planning/DomainReader.h"
+#include "planning/RapSimulator.h"
 #include "relational/FactParser.h"
 #include "relational/ForwardChainer.h"
 #include "relational/RelationalState.h"
@@ -218,6 +220,35 @@ int trajectory(const std::uint8_t* data, std::size_t size) {
   return 0;
 }
 
+int planningDomain(const std::uint8_t* data, std::size_t size) {
+  const std::string file = "fuzz-domain.g";
+  std::shared_ptr<const Domain> domain;
+  try {
+    domain = std::make_shared<const Domain>(parseDomain(text(data, size), file));
+  } catch (const InputError& e) {
+    checkMessage(e.what(), file);
+    return 0;
+  }
+  // A domain that reads must also simulate: a short seeded episode, the first decision each step.
+  try {
+    RapSimulator simulator(domain);
+    Random random(1);
+    RandomChance chance(random);
+    PlanningState state = simulator.initialState(chance);
+    std::vector<Decision> decisions;
+    simulator.decisions(state, decisions);
+    for (int step = 0; step < 20 && !decisions.empty(); ++step) {
+      const Decision chosen = decisions[random.next() % decisions.size()];
+      if (simulator.step(state, chosen, chance, step, decisions).terminal) break;
+    }
+  } catch (const std::runtime_error& e) {
+    // The one documented run-time refusal: world rules that never reach a fixpoint.
+    if (std::string(e.what()).find("found no fixpoint") == std::string::npos)
+      finding(std::string("the simulator threw: ") + e.what());
+  }
+  return 0;
+}
+
 Entry entryNamed(const std::string& target) {
   static const std::map<std::string, Entry> entries = {
       {"fact_text", factText},
@@ -227,7 +258,7 @@ Entry entryNamed(const std::string& target) {
       {"urdf", urdf},
       {"komo_specs", komoSpecs},
       {"trajectory", trajectory},
-      // PLANNING DOMAIN (.g) TARGET: {"planning_domain", planningDomain},
+      {"planning_domain", planningDomain},
   };
   auto it = entries.find(target);
   return it == entries.end() ? nullptr : it->second;

@@ -27,10 +27,7 @@ int scenario(const std::uint8_t* data, std::size_t size);       ///< loadScenari
 int urdf(const std::uint8_t* data, std::size_t size);           ///< URDF -> SimWorld
 int komoSpecs(const std::uint8_t* data, std::size_t size);      ///< komo::parseSpecs
 int trajectory(const std::uint8_t* data, std::size_t size);     ///< readTrajectory + sample
-// PLANNING DOMAIN (.g) TARGET: the `.g` planning-domain reader (kernel/planning/) arrives with
-// another branch; its entry `planningDomain(data, size)` goes here, with a target
-// fuzz/targets/planning_domain, corpus fuzz/corpus/planning_domain/ and a line in
-// fuzz/CMakeLists.txt's target list (see the marked place there).
+int planningDomain(const std::uint8_t* data, std::size_t size); ///< parseDomain + a few steps
 
 /// The entry of a target by its name (fact_text, rules_yaml, ...); nullptr if there is none.
 using Entry = int (*)(const std::uint8_t*, std::size_t);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target: fuzz/run.sh TARGET RUNS [libFuzzer options...]
-#   TARGET  fact_text rules_yaml rules_original scenario urdf komo_specs trajectory
+#   TARGET  fact_text rules_yaml rules_original scenario urdf komo_specs trajectory planning_domain
 #   RUNS    inputs to try (-runs); 0 or "forever" runs until Ctrl+C or a finding
 # Builds the target first in a clang tree (RELACT_FUZZ_BUILD_DIR, default build-fuzz: clang-14,
 # -DRELACT_FUZZ=ON, Debug so that Eigen's and the library's assertions are on). New inputs go

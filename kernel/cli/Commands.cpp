@@ -127,6 +127,13 @@ int checkCommand(const CommandLine& cl) {
     for (const PluginError& e : kernel.pluginRefusals())
       std::fprintf(stderr, "relact: %s\n", e.what());
     if (!kernel.pluginRefusals().empty()) return kExitInvalid;
+    // The files the activities will read first: their own message names the file and line,
+    // which configuring the activity would only repeat less precisely.
+    const std::vector<std::string> inputProblems =
+        checkActivityInputs(scenario, options.outputDir, kernel.world());
+    for (const std::string& problem : inputProblems)
+      std::fprintf(stderr, "relact: %s\n", problem.c_str());
+    if (!inputProblems.empty()) return kExitInvalid;
     for (const std::string& w : kernel.scenarioWarnings())
       std::fprintf(stderr, "relact: warning: %s\n", w.c_str());
     // A bad fact or parameter (error) is invalid input; a missing file or a robot out of place
@@ -139,11 +146,6 @@ int checkCommand(const CommandLine& cl) {
                    error ? "" : "warning: ", scenario.file.c_str(), f.c_str());
     }
     if (invalid) return kExitInvalid;
-    const std::vector<std::string> inputProblems =
-        checkActivityInputs(scenario, options.outputDir, kernel.world());
-    for (const std::string& problem : inputProblems)
-      std::fprintf(stderr, "relact: %s\n", problem.c_str());
-    if (!inputProblems.empty()) return kExitInvalid;
     std::printf("%s: valid (%zu facts, %zu rules, %zu events)\n", scenario.file.c_str(),
                 scenario.facts.size(), scenario.rules.size(), scenario.events.size());
     return kExitGoal;
