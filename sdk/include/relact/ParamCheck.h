@@ -112,7 +112,10 @@ inline std::string closestName(const std::string& word, const std::vector<std::s
 /// they fit. Every key must be in specs; a key in specs may be absent.
 inline std::string paramCheckError(const std::string& activity, const Params& params,
                                    const std::vector<ParamSpec>& specs) {
-  for (const auto& [key, value] : params.values()) {
+  for (const auto& entry : params.values()) {
+    // Named copies, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const std::string& key = entry.first;
+    const auto& value = entry.second;
     const auto spec =
         std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.key == key; });
     if (spec == specs.end()) {
