@@ -15,7 +15,8 @@ fi
 target="$1"
 runs="$2"
 shift 2
-[ "$runs" = forever ] && runs=0
+# libFuzzer runs without end for -runs=-1 (its -runs=0 runs no input at all).
+{ [ "$runs" = forever ] || [ "$runs" = 0 ]; } && runs=-1
 [ -d "$here/fuzz/corpus/$target" ] || { echo "fuzz/run.sh: no target '$target' (no fuzz/corpus/$target)" >&2; exit 2; }
 build="${RELACT_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 cxx="${RELACT_FUZZ_CXX:-clang++-14}"
