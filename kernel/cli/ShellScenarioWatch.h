@@ -1,27 +1,14 @@
 #pragma once
 // A scenario's goal and fail facts in a shell: they do not end the run (the user decides when
-// to leave); the shell says when each first holds.
-#include <optional>
+// to leave: ShellSession sets the kernel's StopPolicy::userDecides()); the shell says when each
+// first holds, with the kernel's own matching (RunMonitor).
 #include <string>
-#include <vector>
 
-#include "core/Kernel.h"
+#include "core/RunMonitor.h"
 
 namespace relact::internal {
 
-class ScenarioWatch {
- public:
-  /// Takes the goal and fail facts out of `scenario`.
-  explicit ScenarioWatch(Scenario& scenario);
-  /// For an added fact that matches the goal or a fail fact for the first time, the notice to
-  /// print after it. Called on the kernel thread, with the listener's event and its fact.
-  std::optional<std::string> noticeFor(const FactEvent& event, const Fact& fact);
-
- private:
-  std::optional<Fact> goal_;
-  std::vector<Fact> fail_;
-  bool goalSeen_ = false;
-  std::vector<bool> failSeen_;
-};
+/// The line the shell prints after the fact that made the goal or a fail fact hold first.
+std::string sightingNotice(const Sighting& sighting);
 
 }  // namespace relact::internal

@@ -78,7 +78,11 @@ int exitCodeFor(RunOutcome outcome) {
 
 ShellSession::ShellSession(Kernel& kernel, ShellOutput& output, const WakePipe& wake,
                            TimelineFilter& filter, double timeout)
-    : kernel_(kernel), output_(output), wake_(wake), filter_(filter), timeout_(timeout) {}
+    : kernel_(kernel), output_(output), wake_(wake), filter_(filter), timeout_(timeout) {
+  // The user leaves with quit: the goal and fail facts are reported (ShellScenarioWatch.h), an
+  // idle kernel waits for the next fact.
+  kernel_.monitor().setPolicy(StopPolicy::userDecides());
+}
 
 ShellSession::~ShellSession() {
   if (kernelThread_.joinable()) {
@@ -97,7 +101,7 @@ void ShellSession::startKernel() {
   pthread_sigmask(SIG_BLOCK, &forwarded, &previous);
   kernelThread_ = std::thread([this] {
     try {
-      result_ = kernel_.run(timeout_, /*untilStopped=*/true);
+      result_ = kernel_.run(timeout_);
     } catch (const std::exception& e) {
       result_ = {RunOutcome::Fail, e.what(), kernel_.time()};
     }

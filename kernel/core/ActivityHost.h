@@ -49,7 +49,6 @@ class ActivityHost final : public ActivityContext {
   bool stop(double timeoutSeconds);
   bool tryDestroy(double timeoutSeconds);
   bool workerRunning() const;
-  bool failed() const { return failed_; }
   /// Hot reload: no more steps; asks the worker to stop without waiting. True when the
   /// instance can be destroyed now (no worker, or it has finished).
   bool suspendForReload();
@@ -62,7 +61,6 @@ class ActivityHost final : public ActivityContext {
   const Fact& fact() const { return fact_; }
   const std::string& key() const { return key_; }
   const std::string& typeName() const { return type_.name; }
-  const std::shared_ptr<PluginLibrary>& library() const { return type_.library; }
   int stateNumber() const;
 
   // ActivityContext

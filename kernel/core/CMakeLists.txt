@@ -1,22 +1,27 @@
 add_library(relact_kernel STATIC
   ActivityHost.cpp
+  ActivityTable.cpp
   EventLog.cpp
+  FactSharing.cpp
+  InterruptRequests.cpp
   Kernel.cpp
   Logger.cpp
   PluginLibrary.cpp
   PlannerActivity.cpp
   PluginLoader.cpp
   PluginReloader.cpp
-  KernelReload.cpp
+  ReloadCoordinator.cpp
+  RunMonitor.cpp
   KernelCheck.cpp
   KernelIsolation.cpp
   KernelRecorder.cpp
-  KernelShare.cpp
   Scenario.cpp
   ScenarioWarnings.cpp
+  ScriptedEvents.cpp
   ShareSection.cpp
   SharedState.cpp
   StepWatchdog.cpp
+  TickClock.cpp
   YamlReader.cpp)
 add_library(relact::kernel ALIAS relact_kernel)
 target_include_directories(relact_kernel PUBLIC ${PROJECT_SOURCE_DIR}/kernel)

@@ -1,28 +1,28 @@
 #pragma once
 // The relact kernel: relational state, rules, plugin loader, world and the activity spinner.
 // A library (relact::kernel) that the command, the tests and the SDK test harness all use.
-#include <atomic>
 #include <functional>
-#include <map>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "core/ActivityHost.h"
+#include "core/ActivityTable.h"
+#include "core/FactSharing.h"
+#include "core/InterruptRequests.h"
 #include "core/Logger.h"
 #include "core/PluginLoader.h"
-#include "core/PluginReloader.h"
+#include "core/ReloadCoordinator.h"
+#include "core/RunMonitor.h"
 #include "core/Scenario.h"
+#include "core/ScriptedEvents.h"
 #include "core/SharedState.h"
 #include "core/StepWatchdog.h"
-#include "core/TickStatistics.h"
+#include "core/TickClock.h"
 #include "isolation/WorkerPlacement.h"
 
 namespace relact::internal {
 
 class SimWorld;
-class FactBridge;
 
 struct KernelOptions {
   /// Extra plugin folders, loaded after the bundled folder (their types come on top).
@@ -57,14 +57,15 @@ struct FactEvent {
 };
 using FactListener = std::function<void(const FactEvent&)>;
 
-enum class RunOutcome { Goal, Fail, Timeout, Quiescent, Interrupted, Stopped };
-
-struct RunResult {
-  RunOutcome outcome = RunOutcome::Timeout;
-  std::string reason;
-  double time = 0.0;
-};
-
+/// One tick: interrupts, reloads, the clock, the world, scripted events, shared facts, then the
+/// activities between two settlings of the facts. The parts, each in its own file:
+///   TickClock          kernel time, realtime pacing
+///   ActivityTable      the live activities, their start order, zombies
+///   ReloadCoordinator  hot reload at tick boundaries
+///   ScriptedEvents     the scenario's timed events
+///   RunMonitor         goal, fail and the stop policy: why and when run() ends
+///   InterruptRequests  Ctrl+C, counted by the signal handler, taken at tick boundaries
+///   FactSharing        facts shared with other kernels
 class Kernel {
  public:
   explicit Kernel(KernelOptions options = {});
@@ -86,6 +87,8 @@ class Kernel {
   PluginLoader& plugins() { return loader_; }
   Logger& logger() { return logger_; }
   World* world();
+  /// The scenario's goal and fail facts and the stop policy (a shell turns stopping off here).
+  RunMonitor& monitor() { return monitor_; }
 
   void addListener(FactListener listener) { listeners_.push_back(std::move(listener)); }
   /// Called at the end of every tick on the kernel thread (the recorder samples the world).
@@ -101,83 +104,67 @@ class Kernel {
   std::vector<std::string> facts() const { return state_.sortedFacts(); }
   /// The share name of the kernel a fact came from (docs/sharing.md), "" for a fact of this
   /// kernel. Safe from any thread.
-  std::string factOrigin(const std::string& fact) const;
+  std::string factOrigin(const std::string& fact) const { return sharing_.originOf(fact); }
 
   /// One scheduler tick: time advances, the world steps, activities step, facts settle.
   void tick();
-  /// Ticks until the goal or a fail fact appears, the timeout passes, nothing is left to do
-  /// (no goal, no activity, no pending event), or a second interrupt comes within 2 s.
-  /// With untilStopped, "nothing left to do" does not end the run (a shell or a script keeps
-  /// the kernel alive and adds facts later); timeout <= 0 means no timeout.
-  RunResult run(double timeout, bool untilStopped = false);
+  /// Ticks until the monitor ends the run (RunMonitor.h): the goal or a fail fact appears, the
+  /// timeout passes, nothing is left to do (no goal, no activity, no pending event), a stop is
+  /// requested, or a second interrupt comes within 2 s. timeout <= 0 means no timeout.
+  RunResult run(double timeout);
   /// Makes run() return at the next tick boundary with RunOutcome::Stopped. Safe from any thread.
-  void requestStop() { stopRequested_.store(true); }
+  void requestStop() { monitor_.requestStop(); }
   /// What SIGINT does: calls interruptHandler(signum) of every live activity. Async-signal-safe:
   /// only counts the request; the kernel thread handles it at the next tick.
-  void requestInterrupt() {
-    interruptsReceived_.fetch_add(1);
-    interruptRequests_.fetch_add(1);
-  }
+  void requestInterrupt() { interrupts_.request(); }
   /// Interrupts handled so far (a shell's wait gives up when this changes).
-  std::uint64_t interruptsHandled() const { return interruptsHandled_.load(); }
-  /// Hot reload (SPEC §5) of the plugin that provides activity type `name`, or whose file has
-  /// the stem or path `name`. The new build is loaded off the kernel thread and swapped in at a
-  /// tick boundary; a refused build leaves the old one running and adds
+  std::uint64_t interruptsHandled() const { return interrupts_.handled(); }
+  /// Hot reload (docs/hot-reload.md) of the plugin that provides activity type `name`, or whose
+  /// file has the stem or path `name`. The new build is loaded off the kernel thread and swapped
+  /// in at a tick boundary; a refused build leaves the old one running and adds
   /// (error plugin STEM){ msg="..." }. Safe from any thread.
-  void requestReload(const std::string& name);
+  void requestReload(const std::string& name) { reloads_.request(name); }
   /// What SIGHUP does: reload every loaded plugin file. Async-signal-safe.
-  void requestReloadAll() { reloadAllRequests_.fetch_add(1); }
+  void requestReloadAll() { reloads_.requestAll(); }
   /// Plugin builds swapped in so far.
-  std::uint64_t reloads() const { return reloads_.load(); }
+  std::uint64_t reloads() const { return reloads_.reloads(); }
   /// True while a requested or detected reload has not been swapped in (or refused) yet.
-  bool reloadPending() const;
+  bool reloadPending() const { return reloads_.pending(); }
   /// True while the reloader is loading a new build (no tick is needed for that).
-  bool reloadLoading() const { return reloader_.loading(); }
+  bool reloadLoading() const { return reloads_.loading(); }
   /// True while restarted activities wait for their old worker to stop (ticks needed).
-  bool restartsPending() const { return !restarting_.empty(); }
+  bool restartsPending() const { return reloads_.restartsPending(); }
   /// Activity types and their files; safe from any thread.
   std::vector<ActivityType> pluginTypes() const { return loader_.types(); }
 
   /// Destroys every activity (destructors run), in reverse order of start.
   void shutdown();
 
-  double time() const { return time_.load(); }
-  double dt() const { return 1.0 / scenario_.kernel.rateHz; }
-  std::uint64_t ticks() const { return tickCount_; }
-  const TickStatistics& tickStatistics() const { return stats_; }
-  std::size_t liveActivities() const { return hosts_.size(); }
+  double time() const { return clock_.time(); }
+  double dt() const { return clock_.dt(); }
+  std::uint64_t ticks() const { return clock_.ticks(); }
+  const TickStatistics& tickStatistics() const { return clock_.statistics(); }
 
  private:
+  void buildWorld();
+  void loadPlugins();
+  std::vector<std::string> pluginFolders() const;
+  void watchPlugins(const std::vector<std::string>& folders);
+  void warnAboutUnknownIsolatedTypes();
   void warnAboutLikelyMistakes(const std::vector<std::string>& pluginFolders);
-  void advanceClock();
+  void applyInitialFacts();
   void advanceWorld();
-  void fireScriptedEvents();
-  void stepActivities();
+  void stepActivities() { activities_.step(dt()); }
   void settle();
   void publish(const StateChange& change);
   void react(const StateChange& change);
   void startActivity(const Fact& fact);
-  void stopActivity(const std::string& key);
   void handleInterrupts();
   void waitForWorkersInLockstep();
-  void retryZombies();
-  void handleReloads();
-  std::string reloadTarget(const std::string& name) const;
-  void applyReload(PreparedReload& prepared);
-  void refuseReload(const std::string& file, const std::string& reason);
-  void startWaitingActivities(const std::string& file, const std::set<std::string>& types);
-  void finishRestarts();
-  void restart(const std::string& key);
-  /// `pattern` with `_` and ?variables, as the goal and fail facts are given.
-  bool matches(const ChangedFact& fact, const Fact& pattern) const;
+  bool idle() const;
   KernelServices services();
-  /// Joins the scenario's share domain at the first tick (so `relact check` never does) and
-  /// applies what other kernels shared since the last tick.
-  void exchangeSharedFacts();
-  void startSharing();
-  void shareChange(const StateChange& change);
-  void flushSharedFacts();
-  void stopSharing();
+  /// services() for an instance of `type`, with where it runs.
+  KernelServices servicesFor(const ActivityType& type);
   /// Where instances of `type` run (in process, or a worker process when isolated).
   ActivityPlacement* placementFor(const std::string& type);
   bool isolated(const std::string& type) const;
@@ -186,6 +173,7 @@ class Kernel {
   [[noreturn]] void takeOverStuckRun(const std::string& stuckIn, double seconds);
 
   KernelOptions options_;
+  TickClock clock_;
   Scenario scenario_;
   Logger logger_;
   SharedState state_;
@@ -195,43 +183,21 @@ class Kernel {
   std::vector<std::string> scenarioWarnings_;
   std::unique_ptr<World> world_;
   SimWorld* simulation_ = nullptr;  ///< world_, as the kernel steps it
-  std::map<std::string, std::unique_ptr<ActivityHost>> hosts_;
-  std::vector<std::string> startOrder_;
-  std::vector<std::unique_ptr<ActivityHost>> zombies_;
-  PluginReloader reloader_;
-  mutable std::mutex reloadMutex_;
-  std::vector<std::string> reloadRequests_;  ///< names, from any thread
-  std::atomic<int> reloadAllRequests_{0};
-  std::atomic<std::uint64_t> reloads_{0};
-  std::map<std::string, double> restarting_;  ///< activity key → wall deadline for its worker
+  bool worldFailed_ = false;
+  RunMonitor monitor_;
+  ScriptedEvents events_{state_, logger_};
   std::vector<FactListener> listeners_;
   std::vector<std::function<void()>> tickListeners_;
-  std::vector<bool> eventFired_;
-  std::vector<double> eventArmedAt_;
-  std::atomic<double> time_{0.0};
-  std::uint64_t tickCount_ = 0;
-  TickStatistics stats_;
-  std::atomic<int> interruptRequests_{0};
-  std::atomic<std::uint64_t> interruptsHandled_{0};
-  std::atomic<bool> stopRequested_{false};
-  double lastInterruptWall_ = -1e9;
-  double wallStart_ = 0.0;
-  bool quitRequested_ = false;
-  bool goalSeen_ = false;
-  std::string failSeen_;
+  ActivityTable activities_;
+  ReloadCoordinator reloads_;
+  FactSharing sharing_{state_, logger_};
+  InterruptRequests interrupts_;
   bool changedThisTick_ = false;
   bool chainErrorReported_ = false;
-  bool worldFailed_ = false;
-  std::unique_ptr<FactBridge> share_;
-  bool sharingStarted_ = false;
-  mutable std::mutex shareMutex_;  ///< guards share_ for factOrigin from other threads
   // Isolation and the watchdog (docs/isolation.md). Declared last: destroyed first, before the
   // world that worker processes read.
-  std::atomic<std::uint64_t> interruptsReceived_{0};
   std::unique_ptr<WorkerPlacement> workers_;
   StepWatchdog watchdog_{logger_};
 };
-
-const char* toString(RunOutcome outcome);
 
 }  // namespace relact::internal

@@ -30,8 +30,8 @@ ActivityPlacement* Kernel::placementFor(const std::string& type) {
 
 void Kernel::startWatchdog() {
   if (!options_.emergencyExit) return;
-  watchdog_.guardInterrupts([this] { return interruptsReceived_.load(); },
-                            [this] { return interruptRequests_.load(); },
+  watchdog_.guardInterrupts([this] { return interrupts_.received(); },
+                            [this] { return interrupts_.pending(); },
                             [this](const std::string& stuckIn, double seconds) {
                               takeOverStuckRun(stuckIn, seconds);
                             });
@@ -47,7 +47,7 @@ void Kernel::takeOverStuckRun(const std::string& stuckIn, double seconds) {
                               " has not returned for " + took +
                               " s: writing the final state and exiting without it");
   for (const StateChange& change : state_.takeChanges()) {
-    FactEvent event{time_.load(), change.op, change.fact.text()};
+    FactEvent event{time(), change.op, change.fact.text()};
     for (const FactListener& listener : listeners_) listener(event);
   }
   options_.emergencyExit();

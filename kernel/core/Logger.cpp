@@ -15,7 +15,8 @@ const char* levelName(LogLevel level) {
 }  // namespace
 
 void Logger::log(LogLevel level, const std::string& who, const std::string& message) {
-  if (level < minimum_ || (!out_ && !sink_ && observers_.empty())) return;
+  // Debug lines (a solver's every iteration) would drown the run's log: the kernel drops them.
+  if (level < LogLevel::Info || (!out_ && !sink_ && observers_.empty())) return;
   double t = time_ ? time_() : 0.0;
   for (const Observer& observer : observers_) observer(t, level, who, message);
   char stamp[32];

@@ -23,7 +23,6 @@ class Logger {
   using Observer = std::function<void(double t, LogLevel, const std::string& who,
                                       const std::string& message)>;
   void addObserver(Observer observer) { observers_.push_back(std::move(observer)); }
-  void setMinimumLevel(LogLevel level) { minimum_ = level; }
   void log(LogLevel level, const std::string& who, const std::string& message);
   void info(const std::string& who, const std::string& m) { log(LogLevel::Info, who, m); }
   void warning(const std::string& who, const std::string& m) { log(LogLevel::Warning, who, m); }
@@ -34,7 +33,6 @@ class Logger {
   std::FILE* out_ = stderr;
   Sink sink_;
   std::vector<Observer> observers_;
-  LogLevel minimum_ = LogLevel::Info;
   std::mutex mutex_;
 };
 

@@ -221,16 +221,14 @@ bool RelationalState::removeTuple(IdSpan tuple) {
   tuples_.erase(tupleOf(slot));
   unlink(slot);
   snapshotPending(slot);
-  if (recordChanges_) {
-    if (hasExtras(slot)) {
-      changes_.push_back({ChangeOp::Remove, 0, 0, static_cast<std::uint32_t>(snapshots_.size())});
-      snapshots_.push_back(buildFact(slot));
-    } else {
-      changes_.push_back(
-          {ChangeOp::Remove, static_cast<std::uint32_t>(removedIds_.size()), s.arity, kNone});
-      removedIds_.insert(removedIds_.end(), tuple.begin(), tuple.end());
-      pendingIds_ += tuple.size;
-    }
+  if (hasExtras(slot)) {
+    changes_.push_back({ChangeOp::Remove, 0, 0, static_cast<std::uint32_t>(snapshots_.size())});
+    snapshots_.push_back(buildFact(slot));
+  } else {
+    changes_.push_back(
+        {ChangeOp::Remove, static_cast<std::uint32_t>(removedIds_.size()), s.arity, kNone});
+    removedIds_.insert(removedIds_.end(), tuple.begin(), tuple.end());
+    pendingIds_ += tuple.size;
   }
   releaseSlot(slot);
   return true;
@@ -247,7 +245,6 @@ bool RelationalState::apply(const Fact& fact) {
 }
 
 void RelationalState::recordAdd(SlotId slot) {
-  if (!recordChanges_) return;
   slots_[slot].pendingAdd = static_cast<std::uint32_t>(changes_.size());
   pendingIds_ += slots_[slot].arity;
   changes_.push_back({ChangeOp::Add, slot, 0, kNone});

@@ -93,9 +93,6 @@ class RelationalState {
   /// The changes since the last call, in the order they happened.
   std::vector<StateChange> takeChanges();
   std::size_t pendingChanges() const { return changes_.size(); }
-  /// Whether change events are recorded (on by default); a store used without a scheduler
-  /// (a benchmark, a planner's scratch copy) may switch them off.
-  void setRecordChanges(bool record) { recordChanges_ = record; }
 
   // ---- Id-level access, for the rule engine --------------------------------------------------
   const SymbolTable& symbols() const { return *symbols_; }
@@ -191,7 +188,6 @@ class RelationalState {
   std::vector<Fact> snapshots_;
   std::vector<SymbolId> removedIds_;
   std::size_t pendingIds_ = 0;  // symbol ids the pending changes will copy, to reserve for
-  bool recordChanges_ = true;
   bool journaling_ = false;
   Journal journal_;
   std::uint64_t nextSeq_ = 1;

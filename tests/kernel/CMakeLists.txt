@@ -19,6 +19,10 @@ file(WRITE ${test_plugin_dir}/notaplugin/README.so "this is a text file, not a s
 add_executable(kernel_tests
   main.cpp
   ActivityLifecycleTests.cpp
+  ActivityTableTests.cpp
+  InterruptRequestsTests.cpp
+  RunMonitorTests.cpp
+  ScriptedEventsTests.cpp
   PluginLoaderTests.cpp
   ScenarioTests.cpp
   CommandTests.cpp

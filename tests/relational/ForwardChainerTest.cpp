@@ -205,7 +205,6 @@ rules:
 TEST_CASE("a derivation of 10^5 sequential firings completes with the default settings") {
   // Each firing retracts the token and asserts it one node on: 10^5 iterations of one firing.
   RelationalState state;
-  state.setRecordChanges(false);
   const int n = 100000;
   std::vector<SymbolId> ids{state.intern("next"), 0, 0};
   for (int i = 0; i < n; ++i) {

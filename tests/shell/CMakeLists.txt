@@ -6,8 +6,9 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/notaplugin)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/notaplugin/README.so "this is a text file, not a shared library\n")
 target_compile_definitions(shell_tests PRIVATE
   TIMER_PLUGIN="$<TARGET_FILE:Timer>"
+  FAULTY_PLUGIN="$<TARGET_FILE:Faulty>"
   NOT_A_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/notaplugin"
   RELACT_BINARY="$<TARGET_FILE:relact>"
   PROJECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(shell_tests relact Timer Control)
+add_dependencies(shell_tests relact Timer Control Faulty)
 add_test(NAME shell COMMAND shell_tests)

@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "PtyShell.h"
@@ -337,4 +339,60 @@ TEST_CASE("piped commands: wait blocks until the fact holds, or gives up after i
   const std::string errors = readText(err);
   CHECK(errors.find("error: input:5: wait: no (never) after 0.2 s") != std::string::npos);
   CHECK(errors.find("error: input:6: wait needs a pattern in parentheses") != std::string::npos);
+}
+
+TEST_CASE(
+    "piped commands: the scenario's goal and fail facts are reported once; the shell goes on") {
+  const fs::path dir = freshFolder("goal");
+  const fs::path scenario = dir / "goal.yaml", commands = dir / "commands.txt";
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  std::ofstream(scenario.string()) << "name: shell_goal\nkernel: { rate_hz: 100 }\n"
+                                      "goal: \"(reached ?X)\"\nfail: [\"(broken _)\"]\n";
+  std::ofstream(commands.string()) << "(broken arm)\n(reached home)\n(reached away)\n"
+                                      "? (reached away)\n";
+  const std::string command = "'" + kRelact + "' shell '" + scenario.string() + "' --out '" +
+                              dir.string() + "' < '" + commands.string() + "' > '" + out.string() +
+                              "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const std::string text = readText(out);
+  const std::string goal =
+      "shell: the scenario's goal (reached ?X) holds (the shell keeps running)\n";
+  const std::string fail =
+      "shell: the scenario's fail fact (broken _) holds (the shell keeps running)\n";
+  const auto goalAt = text.find(goal);
+  REQUIRE(goalAt != std::string::npos);
+  CHECK(text.find(goal, goalAt + 1) == std::string::npos);  // once, not for (reached away)
+  CHECK(text.find(fail) != std::string::npos);
+  CHECK(text.find("+ (reached home)") < goalAt);    // the notice follows the fact
+  CHECK(text.find("\n(reached away)\n") > goalAt);  // the kernel went on after the goal
+}
+
+#ifdef __SANITIZE_THREAD__
+// ThreadSanitizer delivers an asynchronous signal only when the receiving thread next enters the
+// C library, which a step spinning in plain code never does.
+constexpr bool kSignalsReachASpinningThread = false;
+#else
+constexpr bool kSignalsReachASpinningThread = true;
+#endif
+
+TEST_CASE("a hung step does not block Ctrl+C in a shell: the second one exits 130" *
+          doctest::skip(!kSignalsReachASpinningThread)) {
+  const fs::path dir = freshFolder("hang");
+  const fs::path scenario = dir / "hang.yaml", events = dir / "events.jsonl";
+  std::ofstream(scenario.string()) << "kernel: { rate_hz: 100 }\n";
+  auto shell = startShell(scenario.string(), dir,
+                          {"--plugin-path", fs::path(FAULTY_PLUGIN).parent_path().string(),
+                           "--events", events.string(), "--no-watch"});
+  enter(*shell, "(Faulty f){ fault=\"loop\" after=5 }");
+  EXPECT_LINE(*shell, "+ (running Faulty f)");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // inside the endless step now
+  shell->type("\x03");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  shell->type("\x03");
+  CHECK(shell->waitForExit(20) == 130);
+  CHECK(shell->screen().find("activitySpinnerStep of (Faulty f) has not returned") !=
+        std::string::npos);
+  CHECK(readText(events).find("\"fact\": \"(running Faulty f)\"") != std::string::npos);
 }
