@@ -146,7 +146,6 @@ class Kernel {
   const TickStatistics& tickStatistics() const { return clock_.statistics(); }
 
  private:
-  void buildWorld();
   void loadPlugins();
   std::vector<std::string> pluginFolders() const;
   void watchPlugins(const std::vector<std::string>& folders);

@@ -53,7 +53,6 @@ class RunMonitor {
   /// The run's goal (none: the run waits for nothing) and fail facts.
   void expect(std::optional<Fact> goal, std::vector<Fact> fail);
   void setPolicy(const StopPolicy& policy) { policy_ = policy; }
-  const StopPolicy& policy() const { return policy_; }
   /// Called on the kernel thread with each sighting, after the fact's listeners.
   void addSightingListener(std::function<void(const Sighting&)> listener);
 
