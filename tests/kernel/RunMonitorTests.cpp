@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Kernel.h"
 #include "core/RunMonitor.h"
 #include "relational/FactParser.h"
 
@@ -127,4 +128,30 @@ TEST_CASE("expect() starts a new run: what was seen before is forgotten") {
   REQUIRE(monitor.verdict(at(1.0), 0.0));
   monitor.expect(fact("(done)"), {});
   CHECK_FALSE(monitor.verdict(at(1.0), 0.0));
+}
+
+TEST_CASE("through a kernel: the goal ends run(); with userDecides the same run goes to timeout") {
+  Scenario scenario;
+  scenario.goal = fact("(done)");
+  scenario.facts = {fact("(done)")};
+  KernelOptions options;
+  options.loadBundledPlugins = false;
+  options.logStream = nullptr;
+  {
+    Kernel kernel(options);
+    kernel.load(scenario);
+    RunResult result = kernel.run(0.05);
+    CHECK(toString(result.outcome) == std::string(toString(RunOutcome::Goal)));
+    CHECK(kernel.ticks() == 0);
+  }
+  Kernel kernel(options);
+  std::vector<std::string> seen;
+  kernel.monitor().addSightingListener([&](const Sighting& s) { seen.push_back(s.fact); });
+  kernel.monitor().setPolicy(StopPolicy::userDecides());
+  kernel.load(scenario);
+  RunResult result = kernel.run(0.05);
+  CHECK(toString(result.outcome) == std::string(toString(RunOutcome::Timeout)));
+  CHECK(result.time == doctest::Approx(0.05));
+  CHECK(seen == std::vector<std::string>{"(done)"});
+  CHECK(kernel.scenario().goal.has_value());  // the scenario is left as it was given
 }
