@@ -24,3 +24,6 @@ function(relact_add_activity NAME)
     install(TARGETS ${NAME} LIBRARY DESTINATION "${RELACT_PLUGIN_INSTALL_DIR}")
   endif()
 endfunction()
+
+# relact_add_activity_tests(), the suite of such a plugin on the SDK's test harness.
+include("${CMAKE_CURRENT_LIST_DIR}/RelactAddActivityTests.cmake")

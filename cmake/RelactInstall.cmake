@@ -1,5 +1,6 @@
 # The installed layout (docs/scenario.md) and its mirror in the build tree: <prefix>/lib/cmake/relact holds
-# the package (relact::sdk, relact::testing when built, relact_add_activity),
+# the package (relact::sdk, relact::testing when built, relact_add_activity and
+# relact_add_activity_tests),
 # <prefix>/share/relact/templates what `relact new-activity` copies.
 include(CMakePackageConfigHelpers)
 set(RELACT_PACKAGE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/relact)
@@ -29,6 +30,7 @@ write_basic_package_version_file(${relact_package_staging}/relactConfigVersion.c
 install(FILES ${relact_package_staging}/relactConfig.cmake
   ${relact_package_staging}/relactConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/RelactAddActivity.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/RelactAddActivityTests.cmake
   DESTINATION ${RELACT_PACKAGE_INSTALL_DIR})
 # The same package in the build tree, so that find_package(relact) with
 # CMAKE_PREFIX_PATH=<build> works without installing (tests/templates uses it).
@@ -39,6 +41,8 @@ configure_file(${relact_package_staging}/relactConfigVersion.cmake
   ${RELACT_PACKAGE_BUILD_DIR}/relactConfigVersion.cmake COPYONLY)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/RelactAddActivity.cmake
   ${RELACT_PACKAGE_BUILD_DIR}/RelactAddActivity.cmake COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/RelactAddActivityTests.cmake
+  ${RELACT_PACKAGE_BUILD_DIR}/RelactAddActivityTests.cmake COPYONLY)
 
 # Templates for `relact new-activity`: copied at configure time to build/share/relact/templates
 # (any edit, added or removed file re-runs the copy), installed to share/relact/templates.

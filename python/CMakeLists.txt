@@ -44,9 +44,9 @@ if(RELACT_BUILD_TESTS)
     "RELACT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "PYTHONDONTWRITEBYTECODE=1")
   foreach(suite session strategies interrupt docs share)
-    add_test(NAME python_${suite}
+    add_test(NAME python.${suite}
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/test_${suite}.py)
-    set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${python_test_env}")
+    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${python_test_env}")
   endforeach()
 endif()
 

@@ -11,8 +11,8 @@ if [ "${RELACT_SANITIZE:-1}" != 0 ]; then
   # CI's 45 minutes on 2 cores hold a cold ASan build of the parsers, the relational machine and
   # the world with their suites, not the whole tree (README, fuzz/RESULTS.md); the whole suite
   # under ASan is `scripts/sanitize.sh asan`.
-  RELACT_SANITIZE_TARGETS="relational_tests test_world fuzz_replay_tests fuzz_regression_tests" \
-    "$here/scripts/sanitize.sh" asan -R '^(relational_tests|world\..*|fuzz\.(replay|regressions))$'
+  RELACT_SANITIZE_TARGETS="relational_tests world_tests fuzz_replay_tests fuzz_regression_tests" \
+    "$here/scripts/sanitize.sh" asan -R '^(relational\.engine|world\..*|fuzz\.(replay|regressions))$'
   if command -v "${RELACT_FUZZ_CXX:-clang++-14}" >/dev/null; then
     "$here/scripts/sanitize.sh" fuzz
   fi

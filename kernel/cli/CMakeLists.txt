@@ -7,6 +7,7 @@ add_executable(relact main.cpp Commands.cpp CommandLine.cpp NewActivityCommand.c
   ShellScenarioWatch.cpp ShellSession.cpp ShellTimelineFilter.cpp
   RecordOption.cpp ReplayCommand.cpp ViewCommand.cpp HttpServer.cpp RecordingFeed.cpp)
 target_link_libraries(relact PRIVATE relact::kernel relact::planning PkgConfig::READLINE)
+relact_kernel_include_root(relact cli)
 # relact view serves the page from the source tree unless installed (share/relact/viewer).
 target_compile_definitions(relact PRIVATE RELACT_VIEWER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/viewer")
 # `relact check` reads the bundled activities' input files with their own readers.

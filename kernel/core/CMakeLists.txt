@@ -19,7 +19,7 @@ add_library(relact_kernel STATIC
   StepWatchdog.cpp
   YamlReader.cpp)
 add_library(relact::kernel ALIAS relact_kernel)
-target_include_directories(relact_kernel PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+relact_kernel_include_root(relact_kernel core)
 target_link_libraries(relact_kernel PUBLIC
   relact::sdk relact_common relact::relational relact::planning relact::world relact::share
   relact_isolation relact::record yaml-cpp

@@ -7,7 +7,7 @@ add_library(relact_isolation STATIC
   WorkerPlacement.cpp
   WorkerProcess.cpp
   WorkerRuntime.cpp)
-target_include_directories(relact_isolation PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+relact_kernel_include_root(relact_isolation isolation)
 target_link_libraries(relact_isolation PUBLIC relact::sdk relact_common Threads::Threads
   ${CMAKE_DL_LIBS} rt)
 

@@ -11,6 +11,6 @@ add_library(relact_planning STATIC
   RapSimulator.cpp
   Solver.cpp)
 add_library(relact::planning ALIAS relact_planning)
-target_include_directories(relact_planning PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+relact_kernel_include_root(relact_planning planning)
 target_link_libraries(relact_planning PUBLIC relact::relational relact_common)
 target_compile_features(relact_planning PUBLIC cxx_std_17)

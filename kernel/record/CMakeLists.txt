@@ -8,7 +8,7 @@ add_library(relact_record STATIC
   RunRecorder.cpp
   RunReplay.cpp)
 add_library(relact::record ALIAS relact_record)
-target_include_directories(relact_record PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+relact_kernel_include_root(relact_record record)
 target_link_libraries(relact_record
   PUBLIC relact::sdk relact_common Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)

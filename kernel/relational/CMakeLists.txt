@@ -10,6 +10,6 @@ add_library(relact_relational STATIC
   RuleParser.cpp
   ForwardChainer.cpp)
 add_library(relact::relational ALIAS relact_relational)
-target_include_directories(relact_relational PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+relact_kernel_include_root(relact_relational relational)
 target_link_libraries(relact_relational PUBLIC relact::sdk relact_common yaml-cpp)
 target_compile_features(relact_relational PUBLIC cxx_std_17)

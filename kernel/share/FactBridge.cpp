@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <type_traits>
 
 #include "common/InputError.h"
 #include "relational/FactParser.h"
@@ -15,6 +16,8 @@ namespace {
 
 constexpr const char* kTopicName = "relact_facts";
 constexpr int kTakeBatch = 64;
+static_assert(std::is_same_v<FactBridge::Entity, dds_entity_t>);
+static_assert(std::is_same_v<FactBridge::InstanceHandle, dds_instance_handle_t>);
 
 dds_entity_t checked(dds_entity_t entity, const char* call) {
   if (entity < 0) throw std::runtime_error("share: " + ddsError(call, entity));
@@ -23,6 +26,20 @@ dds_entity_t checked(dds_entity_t entity, const char* call) {
 
 dds_duration_t nanoseconds(double seconds) {
   return static_cast<dds_duration_t>(std::llround(seconds * 1e9));
+}
+
+dds_qos_t* sharedQos(const ShareSettings& settings) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  // Late joiners get the facts that hold now: the writer keeps the newest sample per instance.
+  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, nanoseconds(settings.lease));
+  if (!settings.partition.empty()) {
+    const char* partitions[] = {settings.partition.c_str()};
+    dds_qset_partition(qos, 1, partitions);
+  }
+  return qos;
 }
 
 }  // namespace
@@ -64,20 +81,6 @@ FactBridge::~FactBridge() {
   if (participant_ > 0) dds_delete(participant_);
 }
 
-dds_qos_t* FactBridge::sharedQos() const {
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  // Late joiners get the facts that hold now: the writer keeps the newest sample per instance.
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-  dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, nanoseconds(settings_.lease));
-  if (!settings_.partition.empty()) {
-    const char* partitions[] = {settings_.partition.c_str()};
-    dds_qset_partition(qos, 1, partitions);
-  }
-  return qos;
-}
-
 void FactBridge::createEntities() {
   participant_ = checked(
       dds_create_participant(static_cast<dds_domainid_t>(settings_.domain), nullptr, nullptr),
@@ -85,7 +88,7 @@ void FactBridge::createEntities() {
   topic_ = checked(
       dds_create_topic(participant_, &kFactSampleDescriptor, kTopicName, nullptr, nullptr),
       "dds_create_topic");
-  dds_qos_t* qos = sharedQos();
+  dds_qos_t* qos = sharedQos(settings_);
   dds_entity_t publisher = dds_create_publisher(participant_, qos, nullptr);
   dds_entity_t subscriber = dds_create_subscriber(participant_, qos, nullptr);
   if (!publish_.empty() && publisher > 0)
@@ -151,7 +154,8 @@ std::vector<Fact> FactBridge::receive() {
       const dds_sample_info_t& info = infos[i];
       // A fact that came and went before this tick is applied and removed: rules and goals
       // still see it (the instance state is the instance's now, not the sample's).
-      if (info.valid_data) arrived(*static_cast<const FactSample*>(samples[i]), info, out);
+      if (info.valid_data)
+        arrived(*static_cast<const FactSample*>(samples[i]), info.instance_handle, out);
       if (info.instance_state != DDS_IST_ALIVE) gone(info.instance_handle, out);
     }
     dds_return_loan(reader_, samples, n);
@@ -160,7 +164,7 @@ std::vector<Fact> FactBridge::receive() {
   return out;
 }
 
-void FactBridge::arrived(const FactSample& sample, const dds_sample_info_t& info,
+void FactBridge::arrived(const FactSample& sample, InstanceHandle instance,
                          std::vector<Fact>& out) {
   std::string origin = sample.origin ? sample.origin : "";
   if (origin == settings_.name) {
@@ -181,7 +185,7 @@ void FactBridge::arrived(const FactSample& sample, const dds_sample_info_t& info
     return;
   }
   if (!subscribe_.matches(fact.symbols)) return;
-  instances_[info.instance_handle] = {origin, tuple};
+  instances_[instance] = {origin, tuple};
   auto& holders = held_[tuple].byOrigin;
   holders.erase(std::remove_if(holders.begin(), holders.end(),
                                [&](const auto& h) { return h.first == origin; }),
@@ -194,7 +198,7 @@ void FactBridge::arrived(const FactSample& sample, const dds_sample_info_t& info
   out.push_back(std::move(fact));
 }
 
-void FactBridge::gone(dds_instance_handle_t instance, std::vector<Fact>& out) {
+void FactBridge::gone(InstanceHandle instance, std::vector<Fact>& out) {
   auto it = instances_.find(instance);
   if (it == instances_.end()) return;  // a fact this kernel never took (not subscribed)
   Instance gone = it->second;

@@ -3,8 +3,7 @@
 // Local facts that match `publish` are written as instances keyed by (origin, tuple); facts of
 // other kernels that match `subscribe` are handed to the kernel, which applies them at its tick
 // boundary. Everything but originOf() runs on the kernel thread.
-#include <dds/dds.h>
-
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -25,6 +24,10 @@ struct FactSample;
 class FactBridge {
  public:
   using Report = std::function<void(const std::string& message)>;
+  // Cyclone's handles by their underlying types (checked in FactBridge.cpp), so that the kernel
+  // holding a bridge compiles without Cyclone's headers: Cyclone stays in kernel/share.
+  using Entity = std::int32_t;           ///< dds_entity_t
+  using InstanceHandle = std::uint64_t;  ///< dds_instance_handle_t
   /// Joins the domain. Throws std::runtime_error when Cyclone refuses (bad CYCLONEDDS_URI, a
   /// domain id out of range). `warn` receives problems found later (a second kernel of the
   /// same name, a fact that does not parse).
@@ -59,9 +62,8 @@ class FactBridge {
   };
 
   void createEntities();
-  dds_qos_t* sharedQos() const;
-  void arrived(const FactSample& sample, const dds_sample_info_t& info, std::vector<Fact>& out);
-  void gone(dds_instance_handle_t instance, std::vector<Fact>& out);
+  void arrived(const FactSample& sample, InstanceHandle instance, std::vector<Fact>& out);
+  void gone(InstanceHandle instance, std::vector<Fact>& out);
   void parseInto(const std::string& text, std::vector<Fact>& out);
 
   ShareSettings settings_;
@@ -69,12 +71,12 @@ class FactBridge {
   FactFilter publish_;
   FactFilter subscribe_;
   std::shared_ptr<CycloneDomain> domain_;
-  dds_entity_t participant_ = 0;
-  dds_entity_t topic_ = 0;
-  dds_entity_t writer_ = 0;
-  dds_entity_t reader_ = 0;
+  Entity participant_ = 0;
+  Entity topic_ = 0;
+  Entity writer_ = 0;
+  Entity reader_ = 0;
   std::set<std::string> written_;  ///< tuples this kernel has written and not removed
-  std::map<dds_instance_handle_t, Instance> instances_;
+  std::map<InstanceHandle, Instance> instances_;
   std::map<std::string, Holders> held_;  ///< tuple → the kernels that share it
   bool nameClashReported_ = false;
   mutable std::mutex originMutex_;

@@ -10,7 +10,7 @@ add_library(relact_world STATIC
   ContactForce.cpp
   SimWorld.cpp)
 add_library(relact::world ALIAS relact_world)
-target_include_directories(relact_world PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
+relact_kernel_include_root(relact_world world)
 # Simbody's imported targets carry its include directory; mark it SYSTEM so its warnings stay out.
 target_include_directories(relact_world SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(relact_world

@@ -25,9 +25,6 @@ endif()
 relact_add_activity(@NAME@ SOURCES @NAME@.cpp)
 
 if(RELACT_BUILD_TESTS)
-  add_executable(@NAME@_tests tests/@NAME@Tests.cpp)
-  target_link_libraries(@NAME@_tests PRIVATE relact::testing)
-  target_compile_definitions(@NAME@_tests PRIVATE @NAME_UPPER@_PLUGIN="$<TARGET_FILE:@NAME@>")
-  add_dependencies(@NAME@_tests @NAME@)
-  add_test(NAME plugin.@NAME@ COMMAND @NAME@_tests)
+  # plugin.@NAME@, and plugin.@NAME@.isolated with the activity in a relact-worker process.
+  relact_add_activity_tests(@NAME@ SOURCES tests/@NAME@Tests.cpp ISOLATED)
 endif()

@@ -8,7 +8,7 @@ target_compile_definitions(experiment_tests PRIVATE
   RELACT_BINARY="$<TARGET_FILE:relact>"
   EXPERIMENT_DIR="${PROJECT_SOURCE_DIR}/configs/experiment")
 add_dependencies(experiment_tests relact KOMO runTrajectory Timer)
-add_test(NAME experiment COMMAND experiment_tests)
+add_test(NAME experiment.reference COMMAND experiment_tests)
 # The same variants with every activity in a relact-worker process: the same outcomes.
 add_test(NAME experiment.isolated COMMAND experiment_tests)
 set_tests_properties(experiment.isolated PROPERTIES ENVIRONMENT RELACT_ISOLATE=all)

@@ -13,18 +13,7 @@ target_compile_definitions(isolation_tests PRIVATE
   RELACT_BINARY="$<TARGET_FILE:relact>"
   SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(isolation_tests Faulty Timer KOMO runTrajectory relact relact-worker)
-add_test(NAME isolation COMMAND isolation_tests)
+add_test(NAME isolation.faults COMMAND isolation_tests)
 
-# Every bundled plugin's suite a second time with its activities in relact-worker processes
-# (the harness reads RELACT_ISOLATE): the same SDK, the same results.
-foreach(suite Timer:Timer_tests Control:Control_tests runTrajectory:runTrajectory_tests
-        KOMO:KOMO_activity_tests ObjectDetector:ObjectDetector_tests
-        ContactSensor:ContactSensor_tests)
-  string(REPLACE ":" ";" parts ${suite})
-  list(GET parts 0 plugin)
-  list(GET parts 1 executable)
-  if(TARGET ${executable})
-    add_test(NAME plugin.${plugin}.isolated COMMAND ${executable})
-    set_tests_properties(plugin.${plugin}.isolated PROPERTIES ENVIRONMENT RELACT_ISOLATE=all)
-  endif()
-endforeach()
+# Every bundled plugin's suite runs a second time with its activities in relact-worker processes
+# as plugin.<Type>.isolated: relact_add_activity_tests(... ISOLATED) in the plugin's CMakeLists.

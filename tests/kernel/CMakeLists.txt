@@ -37,4 +37,4 @@ target_compile_definitions(kernel_tests PRIVATE
   TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(kernel_tests TestActivities Duplicate NoFactory WrongAbi VersionedV1 VersionedV2
   relact)
-add_test(NAME kernel COMMAND kernel_tests)
+add_test(NAME kernel.core COMMAND kernel_tests)

@@ -1,5 +1,5 @@
-add_executable(test_kinematics test_kinematics.cpp)
-target_link_libraries(test_kinematics PRIVATE relact::sdk doctest::doctest)
-target_include_directories(test_kinematics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+add_executable(kinematics_tests KinematicsTests.cpp)
+target_link_libraries(kinematics_tests PRIVATE relact::sdk doctest::doctest)
+target_include_directories(kinematics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                    ${PROJECT_SOURCE_DIR}/sdk/src)
-add_test(NAME kinematics COMMAND test_kinematics)
+add_test(NAME sdk.kinematics COMMAND kinematics_tests)

@@ -1,12 +1,12 @@
 add_executable(planning_tests
   main.cpp
-  DomainReaderTest.cpp
-  RapSimulatorTest.cpp
-  SolverTest.cpp
-  CamSchemeTest.cpp
-  PlanCommandTest.cpp
-  PlannerActivityTest.cpp
-  DocExampleTest.cpp)
+  DomainReaderTests.cpp
+  RapSimulatorTests.cpp
+  SolverTests.cpp
+  CamSchemeTests.cpp
+  PlanCommandTests.cpp
+  PlannerActivityTests.cpp
+  DocExampleTests.cpp)
 target_link_libraries(planning_tests PRIVATE relact::planning doctest::doctest)
 target_compile_definitions(planning_tests PRIVATE
   RELACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

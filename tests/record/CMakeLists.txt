@@ -12,14 +12,14 @@ target_compile_definitions(record_tests PRIVATE
   RELACT_BINARY="$<TARGET_FILE:relact>"
   SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(record_tests relact KOMO runTrajectory Timer Control)
-add_test(NAME record COMMAND record_tests)
+add_test(NAME record.runs COMMAND record_tests)
 
 # The viewer's node tests report 77 (skipped) without node, its npm packages or Chromium.
 find_program(RELACT_NODE node)
 set(viewer_args --relact $<TARGET_FILE:relact> --source ${PROJECT_SOURCE_DIR}
     --robots ${RELACT_THIRD_PARTY_ROBOTS})
-# viewer.browser-meshes needs the third-party KUKA iiwa folders and skips without them.
-foreach(test read-mcap:read-mcap browser:browser@recorded,live browser-meshes:browser@meshes)
+# viewer.browser_meshes needs the third-party KUKA iiwa folders and skips without them.
+foreach(test read_mcap:read-mcap browser:browser@recorded,live browser_meshes:browser@meshes)
   string(REPLACE ":" ";" parts ${test})
   list(GET parts 0 name)
   list(GET parts 1 script)

@@ -10,4 +10,4 @@ target_compile_definitions(shell_tests PRIVATE
   RELACT_BINARY="$<TARGET_FILE:relact>"
   PROJECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(shell_tests relact Timer Control)
-add_test(NAME shell COMMAND shell_tests)
+add_test(NAME shell.terminal COMMAND shell_tests)

@@ -64,9 +64,9 @@ cmake -S "$wrapper" -B wrapper-build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_P
 cmake --build wrapper-build > build.log || { cat build.log; exit 1; }
 ctest --test-dir wrapper-build --output-on-failure | tee ctest.txt
 grep -q "plugin.Plain .*Passed" ctest.txt && grep -q "plugin.Spin .*Passed" ctest.txt
-# Both suites once more with the activities in relact-worker processes (docs/isolation.md).
-RELACT_ISOLATE=all ctest --test-dir wrapper-build --output-on-failure | tee ctest-isolated.txt
-grep -q "plugin.Plain .*Passed" ctest-isolated.txt && grep -q "plugin.Spin .*Passed" ctest-isolated.txt
+# Both suites once more with the activities in relact-worker processes (docs/isolation.md): the
+# .isolated twins relact_add_activity_tests(... ISOLATED) registers.
+grep -q "plugin.Plain.isolated .*Passed" ctest.txt && grep -q "plugin.Spin.isolated .*Passed" ctest.txt
 
 plugins_out="wrapper-build/lib/relact/plugins"
 "$relact" run plugins/Plain/Plain.yaml --plugin-path "$plugins_out" --final-state plain.txt

@@ -1,15 +1,10 @@
-add_executable(test_komo test_komo.cpp)
-target_link_libraries(test_komo PRIVATE komo_core doctest::doctest)
-target_include_directories(test_komo PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
-target_compile_definitions(test_komo PRIVATE
+add_executable(KOMO_solver_tests KomoSolverTests.cpp)
+target_link_libraries(KOMO_solver_tests PRIVATE komo_core doctest::doctest)
+target_include_directories(KOMO_solver_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
+target_compile_definitions(KOMO_solver_tests PRIVATE
   KOMO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs/komo")
-add_test(NAME KOMO COMMAND test_komo)
+add_test(NAME plugin.KOMO.solver COMMAND KOMO_solver_tests)
 
 # The KOMO activity through the SDK harness: a real kernel with the 7-DOF arm.
-add_executable(KOMO_activity_tests KomoActivityTests.cpp)
-target_link_libraries(KOMO_activity_tests PRIVATE relact::testing relact::sdk)
-target_compile_definitions(KOMO_activity_tests PRIVATE
-  KOMO_PLUGIN="$<TARGET_FILE:KOMO>"
-  RELACT_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
-add_dependencies(KOMO_activity_tests KOMO)
-add_test(NAME plugin.KOMO COMMAND KOMO_activity_tests)
+relact_add_activity_tests(KOMO SOURCES KomoActivityTests.cpp EXECUTABLE KOMO_activity_tests
+  DEFINITIONS RELACT_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs" ISOLATED)

@@ -1,6 +1,6 @@
 // The KOMO activity through the SDK harness (a real kernel, lockstep, the 7-DOF arm in the
 // reference experiment's scene): states, the trajectory file it writes, and stopping it by
-// removing its fact. The solver itself is tested on its own in test_komo.cpp.
+// removing its fact. The solver itself is tested on its own in KomoSolverTests.cpp.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 #include <relact/testing/Harness.h>

@@ -1,0 +1,31 @@
+# cmake -DBUILD_DIR=<build> -DPROBES=<target>|<header>|<sees or blind>,... -P ProbeIncludeRoots.cmake
+# Builds each probe target. A "blind" probe must fail because its header is not found (its
+# library does not link the header's part); a "sees" probe must compile, which shows that the
+# failures come from the include roots and not from the probe itself.
+set(failures 0)
+string(REPLACE "," ";" PROBES "${PROBES}")
+foreach(probe ${PROBES})
+  string(REPLACE "|" ";" fields "${probe}")
+  list(GET fields 0 target)
+  list(GET fields 1 header)
+  list(GET fields 2 expect)
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target ${target}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  string(FIND "${out}" "${header}: No such file or directory" not_found)
+  if(expect STREQUAL "blind" AND (rc EQUAL 0 OR not_found EQUAL -1))
+    message("FAIL: ${target} includes ${header}, which its libraries must not see:\n${out}")
+    math(EXPR failures "${failures} + 1")
+  elseif(expect STREQUAL "sees" AND NOT rc EQUAL 0)
+    message("FAIL: ${target} cannot include ${header} although it links its part:\n${out}")
+    math(EXPR failures "${failures} + 1")
+  else()
+    if(expect STREQUAL "blind")
+      message("ok: ${target} does not see ${header}")
+    else()
+      message("ok: ${target} sees ${header}")
+    endif()
+  endif()
+endforeach()
+if(failures GREATER 0)
+  message(FATAL_ERROR "layering.roots: ${failures} probe(s) failed")
+endif()
