@@ -35,7 +35,9 @@ grep -qx "(greeted relact)" "$work/final.txt"
 "$prefix/bin/relact" run "$work/plugin-src/greet.yaml" --plugin-path "$work/plugin-build" \
   --isolate-all --final-state "$work/final-isolated.txt"
 grep -qx "(greeted relact)" "$work/final-isolated.txt"
-ctest --test-dir "$work/plugin-build" --output-on-failure
+ctest --test-dir "$work/plugin-build" --output-on-failure | tee "$work/ctest.txt"
+# relact_add_activity_tests(... ISOLATED) from the installed package: the suite in relact-worker.
+grep -q "plugin.Greeter.isolated .*Passed" "$work/ctest.txt"
 
 # 2. The documented template commands, with the installed relact first on PATH.
 docs="$source_dir/docs/writing-an-activity.md"
