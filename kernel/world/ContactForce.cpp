@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "relact/ShapeGeometry.h"
+
 namespace relact::internal {
 namespace {
 
@@ -10,96 +12,24 @@ namespace {
 /// needs no stick-slip state.
 constexpr double kFrictionTransitionSpeed = 0.01;  // m/s
 
-SimTK::Vec3 boxNormal(const SimTK::Vec3& p, const SimTK::Vec3& half, double& distance) {
-  SimTK::Vec3 q;
-  for (int i = 0; i < 3; ++i) q[i] = std::abs(p[i]) - half[i];
-  if (q[0] > 0 || q[1] > 0 || q[2] > 0) {
-    SimTK::Vec3 closest;
-    for (int i = 0; i < 3; ++i) closest[i] = std::clamp(p[i], -half[i], half[i]);
-    const SimTK::Vec3 d = p - closest;
-    distance = d.norm();
-    return d / distance;
-  }
-  int axis = 0;
-  for (int i = 1; i < 3; ++i)
-    if (q[i] > q[axis]) axis = i;
-  distance = q[axis];
-  SimTK::Vec3 n(0);
-  n[axis] = p[axis] >= 0 ? 1 : -1;
-  return n;
-}
-
-SimTK::Vec3 cylinderNormal(const SimTK::Vec3& p, double radius, double halfLength,
-                           double& distance) {
-  const double rho = std::hypot(p[0], p[1]);
-  const SimTK::Vec3 radial =
-      rho > 1e-12 ? SimTK::Vec3(p[0] / rho, p[1] / rho, 0) : SimTK::Vec3(1, 0, 0);
-  const SimTK::Vec3 axial(0, 0, p[2] >= 0 ? 1 : -1);
-  const double dr = rho - radius, dz = std::abs(p[2]) - halfLength;
-  if (dr > 0 && dz > 0) {  // beyond the rim
-    distance = std::hypot(dr, dz);
-    return (dr * radial + dz * axial) / distance;
-  }
-  distance = std::max(dr, dz);
-  return dr > dz ? radial : axial;
-}
-
-SimTK::Vec3 sphereNormal(const SimTK::Vec3& p, double radius, double& distance) {
-  const double r = p.norm();
-  distance = r - radius;
-  return r > 1e-12 ? p / r : SimTK::Vec3(0, 0, 1);
-}
-
 }  // namespace
-
-double signedDistance(const relact::Shape& shape, const SimTK::Vec3& p, SimTK::Vec3& normal) {
-  double distance = 0;
-  switch (shape.type) {
-    case relact::ShapeType::Box:
-      normal =
-          boxNormal(p, SimTK::Vec3(shape.size.x(), shape.size.y(), shape.size.z()) / 2, distance);
-      break;
-    case relact::ShapeType::Sphere:
-      normal = sphereNormal(p, shape.radius, distance);
-      break;
-    case relact::ShapeType::Cylinder:
-      normal = cylinderNormal(p, shape.radius, shape.length / 2, distance);
-      break;
-    case relact::ShapeType::Capsule: {
-      const double h = shape.length / 2;
-      const SimTK::Vec3 axisPoint(0, 0, std::clamp(p[2], -h, h));
-      normal = sphereNormal(p - axisPoint, shape.radius, distance);
-      break;
-    }
-  }
-  return distance;
-}
-
-double boundingRadius(const relact::Shape& shape) {
-  switch (shape.type) {
-    case relact::ShapeType::Box:
-      return shape.size.norm() / 2;
-    case relact::ShapeType::Sphere:
-      return shape.radius;
-    case relact::ShapeType::Cylinder:
-      return std::hypot(shape.radius, shape.length / 2);
-    case relact::ShapeType::Capsule:
-      return shape.radius + shape.length / 2;
-  }
-  return 0;
-}
 
 ContactForce::ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const ContactData& data)
     : matter_(matter), data_(data) {}
 
-void ContactForce::record(const std::string& a, const std::string& b, double depth) const {
+void ContactForce::record(const std::string& a, const std::string& b, double depth,
+                          const SimTK::Vec3& point) const {
+  const Eigen::Vector3d at(point[0], point[1], point[2]);
   for (relact::ContactInfo& c : data_.touching) {
     if (c.bodyA == a && c.bodyB == b) {
-      c.depth = std::max(c.depth, depth);
+      if (depth > c.depth) {
+        c.depth = depth;
+        c.point = at;
+      }
       return;
     }
   }
-  data_.touching.push_back({a, b, depth});
+  data_.touching.push_back({a, b, depth, at});
 }
 
 void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
@@ -111,10 +41,12 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
   const SimTK::Vec3 local = ~shapePose * center;
   if (local.normSqr() > SimTK::square(shape.boundingRadius + sphere.radius)) return;
   const SimTK::MobilizedBody& sphereBody = matter_.getMobilizedBody(sphere.body);
-  SimTK::Vec3 localNormal;
-  const double depth = sphere.radius - signedDistance(shape.shape, local, localNormal);
+  const relact::ShapeDistance surface =
+      relact::shapeDistanceLocal(shape.shape, Eigen::Vector3d(local[0], local[1], local[2]));
+  const double depth = sphere.radius - surface.distance;
   if (depth <= 0) return;
-  const SimTK::Vec3 normal = shapePose.R() * localNormal;
+  const SimTK::Vec3 normal =
+      shapePose.R() * SimTK::Vec3(surface.normal.x(), surface.normal.y(), surface.normal.z());
   // Equal and opposite forces at one point on the shape's surface conserve momentum.
   const SimTK::Vec3 point = center - normal * (sphere.radius - depth);
   const SimTK::MobilizedBody& shapeBody = matter_.getMobilizedBody(shape.body);
@@ -131,7 +63,7 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
   const SimTK::Vec3 force = normalForce * normal - frictionGain * slip;
   sphereBody.applyForceToBodyPoint(state, onSphere, force, bodyForces);
   shapeBody.applyForceToBodyPoint(state, onShape, -force, bodyForces);
-  record(sphere.owner, shape.name, depth);
+  record(sphere.owner, shape.name, depth, point);
 }
 
 void ContactForce::calcForce(const SimTK::State& state,

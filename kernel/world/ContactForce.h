@@ -47,12 +47,6 @@ struct ContactData {
   mutable std::vector<relact::ContactInfo> touching;  ///< of the last evaluation
 };
 
-/// Signed distance from point p (shape frame) to the shape's surface, and the outward normal.
-double signedDistance(const relact::Shape& shape, const SimTK::Vec3& p, SimTK::Vec3& normal);
-
-/// Radius of the sphere around the shape's origin that contains it.
-double boundingRadius(const relact::Shape& shape);
-
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
   ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const ContactData& data);
@@ -66,7 +60,8 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   void applyPair(const SimTK::State& state, const ContactPair& pair,
                  const SimTK::Transform& shapePose,
                  SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
-  void record(const std::string& a, const std::string& b, double depth) const;
+  void record(const std::string& a, const std::string& b, double depth,
+              const SimTK::Vec3& point) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const ContactData& data_;

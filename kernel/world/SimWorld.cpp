@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/InputError.h"
+#include "relact/ShapeGeometry.h"
 #include "world/ContactForce.h"
 #include "world/JointDriver.h"
 #include "world/SimbodyRobot.h"
@@ -44,21 +45,7 @@ relact::ObjectInfo objectAt(relact::ObjectInfo info, const SimTK::Transform& pos
 }
 
 SimTK::Inertia solidInertia(const relact::Shape& s, double mass) {
-  switch (s.type) {
-    case relact::ShapeType::Box: {
-      const Eigen::Vector3d sq = s.size.cwiseProduct(s.size);
-      return SimTK::Inertia(mass / 12 * (sq.y() + sq.z()), mass / 12 * (sq.x() + sq.z()),
-                            mass / 12 * (sq.x() + sq.y()));
-    }
-    case relact::ShapeType::Sphere:
-      return SimTK::Inertia(0.4 * mass * s.radius * s.radius);
-    case relact::ShapeType::Cylinder:
-    case relact::ShapeType::Capsule: {
-      const double side = mass * (3 * s.radius * s.radius + s.length * s.length) / 12;
-      return SimTK::Inertia(side, side, mass * s.radius * s.radius / 2);
-    }
-  }
-  return SimTK::Inertia(0);
+  return SimTK::Inertia(toSimbody(relact::solidInertiaDiagonal(s, mass)));
 }
 
 /// Spheres along a capsule, no farther apart than their radius, so the surface between two of
@@ -161,6 +148,9 @@ struct SimWorld::Impl {
   bool shapeIsFixed(std::size_t shape) const {
     return shape >= spec.objects.size() || spec.objects[shape].info.fixed;
   }
+  bool shapeCollides(std::size_t shape) const {
+    return shape >= spec.objects.size() || spec.objects[shape].info.collide;
+  }
   void setUpDriver(const RobotSpec& robotSpec);
   void setUpContactPairs(const SimTK::State& state);
   void warnAboutStartingPenetration();
@@ -206,8 +196,11 @@ void SimWorld::Impl::buildObjects() {
       objectBodies.push_back(SimTK::MobilizedBody::Free(matter.updGround(), body));
       hasFreeObjects = true;
       shape.body = objectBodies.back().getMobilizedBodyIndex();
-      for (const auto& [center, radius] : objectSpheres(info.shape))
-        contact.spheres.push_back({shape.body, center, radius, info.name, static_cast<int>(i)});
+      // A marker (collide: false) keeps its shape entry, which objects are indexed by, but
+      // gets no spheres and, in setUpContactPairs, no pairs.
+      if (info.collide)
+        for (const auto& [center, radius] : objectSpheres(info.shape))
+          contact.spheres.push_back({shape.body, center, radius, info.name, static_cast<int>(i)});
     }
     contact.shapes.push_back(shape);
   }
@@ -282,7 +275,7 @@ void SimWorld::Impl::setUpContactPairs(const SimTK::State& state) {
     const ContactSphere& sphere = contact.spheres[s];
     for (std::size_t t = 0; t < contact.shapes.size(); ++t) {
       const int target = static_cast<int>(t);
-      if (sphere.object == target) continue;
+      if (sphere.object == target || !shapeCollides(t)) continue;
       const bool bothFree = sphere.object >= 0 && !shapeIsFixed(t);
       if (bothFree) {
         // Two free objects meet once: through the sphere-shaped one if there is one.
@@ -552,9 +545,6 @@ std::optional<relact::ObjectInfo> SimWorld::floor() const {
 
 std::vector<std::string> SimWorld::warnings() const {
   return impl_->warnings;
-}
-double SimWorld::stepSize() const {
-  return impl_->step;
 }
 
 relact::Robot* SimWorld::robot() {

@@ -26,8 +26,6 @@ class SimWorld : public relact::World {
   void moveObject(const std::string& name, const Eigen::Vector3d& pos);
   /// Things the kernel should log: massless links, approximated meshes, missing effort limits.
   std::vector<std::string> warnings() const;
-  /// Simulated seconds per internal step.
-  double stepSize() const;
 
   // relact::World -- all thread-safe, reading the snapshot taken after the last internal step.
   relact::Robot* robot() override;

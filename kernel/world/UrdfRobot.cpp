@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/InputError.h"
+#include "relact/ShapeGeometry.h"
 #include "world/InertiaRepair.h"
 
 namespace relact::internal {
@@ -424,36 +425,12 @@ void makeRootFloating(RobotDescription& robot) {
 }  // namespace
 
 relact::CollisionBody boundingCollisionBody(int link, const LinkGeometry& geometry) {
+  const relact::BoundingCapsule capsule = relact::boundingCapsule(geometry.shape);
   relact::CollisionBody body;
   body.link = link;
-  const relact::Shape& s = geometry.shape;
-  Eigen::Vector3d halfAxis = Eigen::Vector3d::Zero();  // in the primitive's frame
-  switch (s.type) {
-    case relact::ShapeType::Sphere:
-      body.radius = s.radius;
-      break;
-    case relact::ShapeType::Capsule:
-      body.radius = s.radius;
-      halfAxis.z() = s.length / 2;
-      break;
-    case relact::ShapeType::Cylinder:
-      // Bounding capsule: the cylinder's axis, its radius; the caps stick out by one radius.
-      body.radius = s.radius;
-      halfAxis.z() = s.length / 2;
-      break;
-    case relact::ShapeType::Box: {
-      int axis = 0;
-      s.size.maxCoeff(&axis);
-      const Eigen::Vector3d half = s.size / 2;
-      body.radius = std::sqrt(half.squaredNorm() - half[axis] * half[axis]);
-      halfAxis[axis] = std::max(0.0, half[axis] - body.radius);
-      // Make sure the capsule's ends still cover the box's corners.
-      body.radius = std::max(body.radius, (half - halfAxis).norm());
-      break;
-    }
-  }
-  body.a = geometry.pose * (-halfAxis);
-  body.b = geometry.pose * halfAxis;
+  body.radius = capsule.radius;
+  body.a = geometry.pose * capsule.a;
+  body.b = geometry.pose * capsule.b;
   return body;
 }
 

@@ -190,7 +190,8 @@ relact::Shape parseShape(const Parser& p, const YAML::Node& node, const std::str
   const std::string type = p.text(node["shape"], what + ".shape");
   relact::Shape shape;
   if (type == "box") {
-    p.checkKeys(node, what + " (box)", {"name", "shape", "size", "pos", "rpy", "fixed", "mass"});
+    p.checkKeys(node, what + " (box)",
+                {"name", "shape", "size", "pos", "rpy", "fixed", "mass", "collide"});
     if (!node["size"]) p.fail(node, what + ": a box needs 'size: [x, y, z]'");
     shape.type = ShapeType::Box;
     shape.size = p.vector3(node["size"], what + ".size");
@@ -200,14 +201,14 @@ relact::Shape parseShape(const Parser& p, const YAML::Node& node, const std::str
     }
   } else if (type == "sphere") {
     p.checkKeys(node, what + " (sphere)",
-                {"name", "shape", "radius", "pos", "rpy", "fixed", "mass"});
+                {"name", "shape", "radius", "pos", "rpy", "fixed", "mass", "collide"});
     if (!node["radius"]) p.fail(node, what + ": a sphere needs a 'radius'");
     shape.type = ShapeType::Sphere;
     shape.radius = p.positive(node["radius"], what + ".radius");
     if (shape.radius > kMaxExtent) p.fail(node["radius"], what + ".radius " + kMaxExtentText);
   } else if (type == "cylinder") {
     p.checkKeys(node, what + " (cylinder)",
-                {"name", "shape", "radius", "length", "pos", "rpy", "fixed", "mass"});
+                {"name", "shape", "radius", "length", "pos", "rpy", "fixed", "mass", "collide"});
     if (!node["radius"] || !node["length"])
       p.fail(node, what + ": a cylinder needs 'radius' and 'length' (along its z axis)");
     shape.type = ShapeType::Cylinder;
@@ -233,6 +234,7 @@ ObjectSpec parseObject(const Parser& p, const YAML::Node& node, std::size_t inde
   object.info.shape = parseShape(p, node, what);
   object.info.pose = parsePose(p, node, what);
   object.info.fixed = node["fixed"] ? p.boolean(node["fixed"], what + ".fixed") : false;
+  object.info.collide = node["collide"] ? p.boolean(node["collide"], what + ".collide") : true;
   object.mass = node["mass"] ? p.positive(node["mass"], what + ".mass")
                              : kDefaultDensity * shapeVolume(object.info.shape);
   return object;

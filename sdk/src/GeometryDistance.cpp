@@ -1,89 +1,18 @@
-// Signed distances to boxes, spheres, cylinders and capsules (see GeometryDistance.h).
+// Segment distances to the primitive shapes (see GeometryDistance.h), from the one point
+// distance in ShapeGeometry.
 #include "GeometryDistance.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "relact/ShapeGeometry.h"
+
 namespace relact::geometry {
-
-namespace {
-
-double signOf(double x) {
-  return x < 0 ? -1.0 : 1.0;
-}
-
-/// Distances in the shape's own frame; the normal is in that frame too.
-PointDistance boxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& halfSize) {
-  const Eigen::Vector3d excess = p.cwiseAbs() - halfSize;
-  PointDistance out;
-  if ((excess.array() > 0).any()) {
-    const Eigen::Vector3d outside = excess.cwiseMax(0.0);
-    out.distance = outside.norm();
-    for (int i = 0; i < 3; ++i) out.normal[i] = signOf(p[i]) * outside[i] / out.distance;
-    return out;
-  }
-  int face = 0;
-  out.distance = excess.maxCoeff(&face);
-  out.normal = Eigen::Vector3d::Zero();
-  out.normal[face] = signOf(p[face]);
-  return out;
-}
-
-PointDistance cylinderDistance(const Eigen::Vector3d& p, double radius, double halfLength) {
-  const double r = p.head<2>().norm();
-  const Eigen::Vector3d radial =
-      r > 1e-15 ? Eigen::Vector3d(p.x() / r, p.y() / r, 0.0) : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d axial(0.0, 0.0, signOf(p.z()));
-  const double dr = r - radius, dz = std::abs(p.z()) - halfLength;
-  PointDistance out;
-  if (dr > 0 || dz > 0) {
-    const double qr = std::max(dr, 0.0), qz = std::max(dz, 0.0);
-    out.distance = std::hypot(qr, qz);
-    out.normal = (qr * radial + qz * axial) / out.distance;
-  } else if (dr > dz) {
-    out.distance = dr;
-    out.normal = radial;
-  } else {
-    out.distance = dz;
-    out.normal = axial;
-  }
-  return out;
-}
-
-/// Distance to a ball of `radius` around `centre`.
-PointDistance ballDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, double radius) {
-  const Eigen::Vector3d v = p - centre;
-  const double n = v.norm();
-  PointDistance out;
-  out.distance = n - radius;
-  out.normal = n > 1e-15 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitZ();
-  return out;
-}
-
-PointDistance localDistance(const Eigen::Vector3d& p, const Shape& s) {
-  switch (s.type) {
-    case ShapeType::Box:
-      return boxDistance(p, 0.5 * s.size);
-    case ShapeType::Cylinder:
-      return cylinderDistance(p, s.radius, 0.5 * s.length);
-    case ShapeType::Capsule: {
-      const double h = 0.5 * s.length;
-      return ballDistance(p, Eigen::Vector3d(0, 0, std::clamp(p.z(), -h, h)), s.radius);
-    }
-    case ShapeType::Sphere:
-    default:
-      return ballDistance(p, Eigen::Vector3d::Zero(), s.radius);
-  }
-}
-
-}  // namespace
 
 PointDistance pointToShape(const Eigen::Vector3d& p, const Shape& shape,
                            const Eigen::Isometry3d& pose) {
-  const Eigen::Matrix3d& R = pose.linear();
-  PointDistance d = localDistance(R.transpose() * (p - pose.translation()), shape);
-  d.normal = R * d.normal;
-  return d;
+  const ShapeDistance d = shapeDistance(shape, pose, p);
+  return {d.distance, d.normal};
 }
 
 SegmentDistance segmentToShape(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

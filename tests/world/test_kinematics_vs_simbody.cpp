@@ -6,7 +6,7 @@
 #include <random>
 
 #include "WorldTestUtil.h"
-#include "world/ContactForce.h"
+#include "relact/ShapeGeometry.h"
 #include "world/SimbodyRobot.h"
 #include "world/UrdfRobot.h"
 
@@ -246,7 +246,7 @@ TEST_SUITE("world.kinematics") {
 }
 
 // The planners' distances (KinematicModel::distance) against the simulation's contact geometry:
-// the sphere on planar2's forearm, placed by Simbody, measured by ContactForce's signed distance.
+// the sphere on planar2's forearm, placed by Simbody, measured by the shared shape geometry.
 TEST_SUITE("world.kinematics") {
   TEST_CASE("link-object distances match the simulation's contact geometry; gradients match FD") {
     const RobotDescription description =
@@ -281,9 +281,9 @@ TEST_SUITE("world.kinematics") {
       const SimTK::Vec3 center =
           reference.robot.links[body.link].getBodyTransform(reference.state) * toSimbody(body.a);
       for (const ObjectInfo& object : objects) {
-        SimTK::Vec3 normal;
         const SimTK::Vec3 local = ~toSimbody(object.pose) * center;
-        const double expected = signedDistance(object.shape, local, normal) - body.radius;
+        const double expected =
+            shapeDistanceLocal(object.shape, fromSimbody(local)).distance - body.radius;
         Eigen::VectorXd gradient(model->dof());
         const double d = model->distance(data, sphere, object, gradient);
         CAPTURE(static_cast<int>(object.shape.type));

@@ -22,6 +22,9 @@ struct ObjectInfo {
   Shape shape;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   bool fixed = true;
+  /// false: a marker (scenario key `collide: false`): the simulation gives it no contact and
+  /// reports none, and planners should not keep clear of it.
+  bool collide = true;
 };
 
 }  // namespace relact

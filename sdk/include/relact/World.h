@@ -24,12 +24,25 @@ struct RobotState {
   Eigen::Matrix<double, 6, 1> baseVelocity = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
-/// A contact between a robot link and a world object (or two objects).
+/// A contact between a robot link and a world object (or two objects): bodyA is a robot link
+/// or a free object, bodyB an object or "floor". One entry per pair, for its deepest point.
 struct ContactInfo {
   std::string bodyA;
   std::string bodyB;
-  double depth = 0.0;
+  double depth = 0.0;  ///< m, how far A reaches into B
+  /// World point on B's surface where A reaches deepest (zero when the source does not say).
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
+
+/// "lbr_iiwa_link_7 touches objA (4.2 mm deep)", for messages.
+std::string describeContact(const ContactInfo& contact);
+
+/// The contacts whose bodyA is one of the robot's links (KinematicModel::linkNames()), deepest
+/// first, joined by "; " (at most `limit`, then "and N more"); empty when the robot touches
+/// nothing. For motion errors that say what is in the way.
+std::string describeRobotContacts(const std::vector<ContactInfo>& contacts,
+                                  const std::vector<std::string>& linkNames,
+                                  std::size_t limit = 3);
 
 class Robot {
  public:
