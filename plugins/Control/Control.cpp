@@ -12,7 +12,10 @@
 // force.
 // CONV while the measured error is within tol (RUNNING again beyond 2 tol). MOVEERR when the
 // error, outside tol, has not shrunk by 10 % within `stuck_time` s (default 1): blocked or out
-// of reach. ERROR on invalid parameters, an unknown frame or object.
+// of reach; the message names the links in contact and what they touch. A warning at configure
+// time when the target lies inside a fixed object. ERROR on invalid parameters, an unknown frame
+// or object.
+#include <relact/ShapeGeometry.h>
 #include <relact/sdk.h>
 
 #include <Eigen/Dense>
@@ -89,6 +92,7 @@ struct Control : relact::ActivityS {
     } else {
       throw relact::ActivityException("Control: unknown task '" + mode_ + "' (pos or qItself)");
     }
+    if (mode_ == "pos") warnIfTargetInsideFixedObject();
     data_ = m.createData();
     J_.resize(3, r.dof());
     qr_ = r.state().q;
@@ -121,10 +125,12 @@ struct Control : relact::ActivityS {
       checkError_ = err;
       checkTime_ = activityTime;
     } else if (activityTime - checkTime_ > stuckTime_) {
+      const std::string touching = relact::describeRobotContacts(world().contacts(), m.linkNames());
       throw relact::MoveException("Control: " + fact.substr(1, fact.size() - 2) +
                                   " cannot progress: error " + formatNumber(err) + " (tol=" + formatNumber(tol_) +
                                   ") has not shrunk by 10 % in " + formatNumber(stuckTime_) +
-                                  " s (blocked or out of reach)");
+                                  (touching.empty() ? " s (out of reach, or blocked)"
+                                                    : " s, blocked: " + touching));
     }
 
     // The PD law on the reference configuration.
@@ -165,6 +171,24 @@ struct Control : relact::ActivityS {
     auto o = world().object(object_);
     if (!o) throw relact::ActivityException("Control: the object '" + object_ + "' is gone");
     return o->pose.translation() + offset_;
+  }
+
+  /// A frame cannot reach a point inside a fixed object (the centre of a table, say): say so
+  /// now, not only when the motion is stuck. Markers (collide: false) do not block.
+  void warnIfTargetInsideFixedObject() {
+    const Eigen::Vector3d goal = target();
+    std::vector<relact::ObjectInfo> fixed = world().objects();
+    if (auto floor = world().floor()) fixed.push_back(*floor);
+    for (const relact::ObjectInfo& o : fixed) {
+      if (!o.fixed || !o.collide) continue;
+      const double d = relact::shapeDistance(o.shape, o.pose, goal).distance;
+      if (d >= 0) continue;
+      log("Control: the target [" + formatNumber(goal.x()) + ", " + formatNumber(goal.y()) +
+              ", " + formatNumber(goal.z()) + "] of " + fact + " lies " +
+              formatNumber(std::round(-d * 1e4) / 10) + " mm inside fixed object '" + o.name +
+              "': the frame cannot reach it (an offset=[x,y,z] can put the target on its surface)",
+          relact::LogLevel::Warning);
+    }
   }
 
   /// The measured task error: position error in m, or the largest joint error in rad.

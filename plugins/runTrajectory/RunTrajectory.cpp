@@ -3,7 +3,8 @@
 //   (runTrajectory){ file="trajectory.dat" start_tol=0.05 track_tol=0.1 settle_time=2 }
 // FILEERR: the file is missing, empty, malformed or of the wrong dimension.
 // MOVEERR: the robot is not within start_tol of the first row, or the tracking error
-//          max |q_ref - q| exceeds track_tol (something is in the way), or the robot does not
+//          max |q_ref - q| exceeds track_tol (something is in the way: the message names the
+//          links in contact and what they touch, World::contacts()), or the robot does not
 //          settle within start_tol of the last row within settle_time after the end. On a
 //          tracking error the reference backs off `backoff` s (default 0.3) along the path
 //          from the last point tracked within track_tol/4, and the driver holds it there.
@@ -80,13 +81,18 @@ struct RunTrajectory : relact::ActivityS {
         // replan starts from a free configuration. The driver holds this reference after the
         // activity is removed.
         const double back = std::max(0.0, lastGoodTime_ - backoff_);
+        // Read before backing off: the contacts of the step that stopped the arm.
+        const std::string touching =
+            relact::describeRobotContacts(world().contacts(), r.model().linkNames());
         traj_.sample(back, qRef_, qdotRef_);
         r.setReference(qRef_, Eigen::VectorXd::Zero(qRef_.size()));
         throw relact::MoveException(
             name() + ": tracking error " + formatNumber(err) + " at joint " +
             joints[static_cast<std::size_t>(j)] + " passed track_tol=" + formatNumber(trackTol_) +
             " at t=" + formatNumber(activityTime) + " s of " + formatNumber(traj_.duration()) +
-            " s (something is in the way?); backing off to t=" + formatNumber(back) + " s");
+            (touching.empty() ? " s (something is in the way?, no contact reported)"
+                              : " s: " + touching) +
+            "; backing off to t=" + formatNumber(back) + " s");
       }
     }
 

@@ -82,7 +82,27 @@ TEST_CASE("pos: the centre of a fixed box is blocked: moveerr") {
   REQUIRE(h.runUntil("(moveerr Control pos endeff block)", 8.0));
   CHECK(stateFact(h, "(moveerr Control pos endeff block)").find("cannot progress") !=
         std::string::npos);
+  // It says what blocks it: a link touching the box, and how deep.
+  CHECK(stateFact(h, "(moveerr Control pos endeff block)").find(" touches block (") !=
+        std::string::npos);
   CHECK_FALSE(h.isTrue("(conv Control pos endeff block)"));
+}
+
+TEST_CASE("pos: a target inside a fixed object is warned about at configure time") {
+  Harness h(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  h.fact("(Control pos endeff block){ tol=.01 }");
+  h.tick();
+  auto warned = [&h](const std::string& what) {
+    for (const std::string& line : h.log())
+      if (line.find(what) != std::string::npos) return true;
+    return false;
+  };
+  CHECK(warned("lies 100 mm inside fixed object 'block'"));
+  // Above the marker, or 5 cm above the box's top: no warning.
+  Harness clear(scenario(kObjects), {CONTROL_PLUGIN}, options());
+  clear.fact("(Control pos endeff block){ tol=.01 offset=[0,0,0.15] }");
+  clear.tick();
+  for (const std::string& line : clear.log()) CHECK(line.find("inside fixed object") == std::string::npos);
 }
 
 TEST_CASE("pos: the same point without the box is reached") {

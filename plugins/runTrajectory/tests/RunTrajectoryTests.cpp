@@ -234,6 +234,10 @@ TEST_CASE("a fixed box in the way is moveerr") {
   CHECK_FALSE(h.isTrue("(conv runTrajectory)"));
   INFO(stateMessage(h, "moveerr"));
   CHECK(stateMessage(h, "moveerr").find("tracking error") != std::string::npos);
+  // It names what is in the way: a link of the arm, the box and the depth.
+  CHECK(stateMessage(h, "moveerr").find(" touches wall (") != std::string::npos);
+  CHECK(stateMessage(h, "moveerr").find("mm deep)") != std::string::npos);
+  CHECK(stateMessage(h, "moveerr").find("link") != std::string::npos);
   // It backed off along its path: the driver holds an earlier point of the motion, away from
   // the box, and the arm settles there after the activity is gone.
   const Eigen::VectorXd held = r.reference().first;
