@@ -147,6 +147,8 @@ struct KernelRecorder::Impl {
     s.meshes = meshesOf(s.urdfText, s.urdfPath);
     s.jointNames = model.jointNames();
     s.linkNames = model.linkNames();
+    s.visuals = model.visuals();
+    s.collision = model.collisionBodies();
     s.basePose = model.basePose();
     s.q0 = robot->state().q;
     for (const FrameAlias& f : spec.robot->frames) {

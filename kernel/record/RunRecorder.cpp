@@ -4,6 +4,7 @@
 
 #include "record/JsonText.h"
 #include "record/RecordingSchemas.h"
+#include "relact/ShapeGeometry.h"
 
 namespace relact::internal {
 
@@ -53,21 +54,11 @@ void appendStrings(std::string& out, const std::vector<std::string>& items) {
   out.push_back(']');
 }
 
-const char* shapeName(relact::ShapeType type) {
-  switch (type) {
-    case relact::ShapeType::Box: return "box";
-    case relact::ShapeType::Sphere: return "sphere";
-    case relact::ShapeType::Cylinder: return "cylinder";
-    case relact::ShapeType::Capsule: return "capsule";
-  }
-  return "?";
-}
-
 void appendObject(std::string& out, const relact::ObjectInfo& o) {
   out += "{\"name\":";
   appendString(out, o.name);
   out += ",\"shape\":";
-  appendString(out, shapeName(o.shape.type));
+  appendString(out, relact::shapeTypeName(o.shape.type));
   out += ",\"size\":";
   appendArray(out, o.shape.size);
   out += ",\"radius\":";
@@ -76,6 +67,43 @@ void appendObject(std::string& out, const relact::ObjectInfo& o) {
   appendNumber(out, o.shape.length);
   appendPose(out, o.pose);
   out += o.fixed ? ",\"fixed\":true}" : ",\"fixed\":false}";
+}
+
+void appendVisual(std::string& out, const relact::LinkVisual& v,
+                  const std::vector<std::string>& links) {
+  out += "{\"link\":";
+  appendString(out, v.link >= 0 && v.link < static_cast<int>(links.size()) ? links[v.link] : "");
+  appendPose(out, v.pose);
+  if (v.isMesh) {
+    out += ",\"mesh\":";
+    appendString(out, v.meshFileAsWritten);
+    out += ",\"scale\":";
+    appendArray(out, v.meshScale);
+  } else {
+    out += ",\"shape\":";
+    appendString(out, relact::shapeTypeName(v.shape.type));
+    out += ",\"size\":";
+    appendArray(out, v.shape.size);
+    out += ",\"radius\":";
+    appendNumber(out, v.shape.radius);
+    out += ",\"length\":";
+    appendNumber(out, v.shape.length);
+  }
+  out.push_back('}');
+}
+
+/// A collision body as a sphere-swept segment a-b in its link's frame (a == b: a sphere).
+void appendCollisionBody(std::string& out, const relact::CollisionBody& b,
+                         const std::vector<std::string>& links) {
+  out += "{\"link\":";
+  appendString(out, b.link >= 0 && b.link < static_cast<int>(links.size()) ? links[b.link] : "");
+  out += ",\"a\":";
+  appendArray(out, b.a);
+  out += ",\"b\":";
+  appendArray(out, b.b);
+  out += ",\"radius\":";
+  appendNumber(out, b.radius);
+  out.push_back('}');
 }
 
 std::string sceneJson(double t, const SceneDescription& s) {
@@ -113,6 +141,16 @@ std::string sceneJson(double t, const SceneDescription& s) {
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     if (i) out.push_back(',');
     appendObject(out, s.objects[i]);
+  }
+  out += "],\"visuals\":[";
+  for (std::size_t i = 0; i < s.visuals.size(); ++i) {
+    if (i) out.push_back(',');
+    appendVisual(out, s.visuals[i], s.linkNames);
+  }
+  out += "],\"collision\":[";
+  for (std::size_t i = 0; i < s.collision.size(); ++i) {
+    if (i) out.push_back(',');
+    appendCollisionBody(out, s.collision[i], s.linkNames);
   }
   out += "],\"meshes\":";
   std::vector<std::string> meshes;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "record/McapWriter.h"
+#include "relact/KinematicModel.h"
 #include "relact/Shapes.h"
 
 namespace relact::internal {
@@ -47,6 +48,10 @@ struct SceneDescription {
   std::vector<relact::ObjectInfo> objects;
   /// Mesh files the URDF names, by the filename as written there; stored as attachments.
   std::map<std::string, std::string> meshes;
+  /// What the robot looks like (URDF <visual>, meshes by the name as written, with their own
+  /// origins) and, apart from it, what the simulation and the planners collide with.
+  std::vector<relact::LinkVisual> visuals;
+  std::vector<relact::CollisionBody> collision;
 };
 
 struct PoseSample {

@@ -2,7 +2,7 @@
 # compared with what the kernel had at each tick, the run's event log and its final state; a
 # killed run; and, when node and Chromium are there, the viewer's browser test and an
 # independent reader (@mcap/core).
-add_executable(record_tests RecordTests.cpp ReplayCommandTests.cpp
+add_executable(record_tests RecordTests.cpp ReplayCommandTests.cpp SceneGeometryTests.cpp
   ${PROJECT_SOURCE_DIR}/tests/kernel/Subprocess.cpp)
 target_include_directories(record_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)
 find_package(nlohmann_json 3 REQUIRED)

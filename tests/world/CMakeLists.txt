@@ -11,7 +11,8 @@ add_executable(test_world
   test_floor.cpp
   test_meshes.cpp
   GeometryTests.cpp
-  MarkerTests.cpp)
+  MarkerTests.cpp
+  VisualCollisionTests.cpp)
 target_link_libraries(test_world PRIVATE relact::world ${Simbody_LIBRARIES} doctest::doctest
                                          Threads::Threads)
 target_compile_options(test_world PRIVATE -UNDEBUG)
