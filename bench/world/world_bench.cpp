@@ -6,6 +6,8 @@
 //   C  relact SimWorld with the SPEC §8 table, ball and obstacle (contact pairs active)
 //   D  B stepped by Simbody's own SemiExplicitEulerIntegrator instead
 //   E  issue 4's reference: a bare 7-pin chain under gravity, SemiExplicitEulerIntegrator
+// then the arm beside 1, 5, 10 and 20 free blocks stacked on a table (time per step against
+// the number of free objects).
 // Rounds alternate A, B, C, D, E; the medians are reported. Usage: world_bench [rounds] [seconds]
 #include <algorithm>
 #include <chrono>
@@ -69,6 +71,41 @@ WorldSpec armSpec(bool withObjects) {
 
 double runRelact(bool withObjects, double seconds) {
   auto world = SimWorld::create(armSpec(withObjects));
+  const auto start = std::chrono::steady_clock::now();
+  for (double t = kTick; t <= seconds + 1e-9; t += kTick) {
+    world->robot()->setReference(reference(t - kTick), Eigen::VectorXd());
+    world->advanceTo(t);
+  }
+  return seconds / wallSeconds(start);
+}
+
+/// The arm beside `count` free 5 cm blocks of 0.1 kg, stacked four high in towers along y on
+/// the table of configs/world/blocks.yaml.
+WorldSpec blocksSpec(int count) {
+  WorldSpec spec = armSpec(false);
+  ObjectSpec table;
+  table.info.name = "table";
+  table.info.shape.type = relact::ShapeType::Box;
+  table.info.shape.size = Eigen::Vector3d(0.8, 0.8, 0.05);
+  table.info.pose.translation() = Eigen::Vector3d(0.7, 0, 0);
+  spec.objects.push_back(table);
+  for (int i = 0; i < count; ++i) {
+    ObjectSpec block;
+    block.info.name = "b" + std::to_string(i);
+    block.info.shape.type = relact::ShapeType::Box;
+    block.info.shape.size = Eigen::Vector3d::Constant(0.05);
+    block.info.fixed = false;
+    block.mass = 0.1;
+    const int tower = i / 4, level = i % 4;
+    block.info.pose.translation() =
+        Eigen::Vector3d(0.55, -0.3 + 0.15 * tower, 0.0505 + 0.0505 * level);
+    spec.objects.push_back(block);
+  }
+  return spec;
+}
+
+double runBlocks(int count, double seconds) {
+  auto world = SimWorld::create(blocksSpec(count));
   const auto start = std::chrono::steady_clock::now();
   for (double t = kTick; t <= seconds + 1e-9; t += kTick) {
     world->robot()->setReference(reference(t - kTick), Eigen::VectorXd());
@@ -205,5 +242,20 @@ int main(int argc, char** argv) {
       me, 1e3 / me);
   std::printf("  relact layer cost, A vs B (B/A - 1)       %7.1f %%\n", 100 * (mb / ma - 1));
   std::printf("  A relative to E                           %7.2f\n", ma / me);
+
+  // Bigger worlds: the same arm and sway beside N free stacked blocks (issue 16), rounds
+  // alternating over N.
+  const std::vector<int> counts{1, 5, 10, 20};
+  std::vector<std::vector<double>> factors(counts.size());
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t i = 0; i < counts.size(); ++i)
+      factors[i].push_back(runBlocks(counts[i], seconds));
+  std::printf("\nfree objects (5 cm blocks stacked four high on a table, arm7 swaying beside them),"
+              " medians of %d rounds x %.0f s:\n", rounds, seconds);
+  std::printf("  free objects   real-time factor   us per step\n");
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const double m = median(factors[i]);
+    std::printf("  %12d   %14.1f x   %11.1f\n", counts[i], m, 1e3 / m);
+  }
   return 0;
 }

@@ -12,7 +12,8 @@ add_executable(test_world
   test_meshes.cpp
   GeometryTests.cpp
   MarkerTests.cpp
-  VisualCollisionTests.cpp)
+  VisualCollisionTests.cpp
+  BlocksWorldTests.cpp)
 target_link_libraries(test_world PRIVATE relact::world ${Simbody_LIBRARIES} doctest::doctest
                                          Threads::Threads)
 target_compile_options(test_world PRIVATE -UNDEBUG)
@@ -20,6 +21,6 @@ target_compile_definitions(test_world PRIVATE
   RELACT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/configs/robots"
   RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}"
   RELACT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-foreach(suite spec urdf kinematics dynamics contact robots geometry)
+foreach(suite spec urdf kinematics dynamics contact robots geometry blocks)
   add_test(NAME world.${suite} COMMAND test_world --test-suite=world.${suite})
 endforeach()
