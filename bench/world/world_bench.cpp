@@ -8,12 +8,14 @@
 //   E  issue 4's reference: a bare 7-pin chain under gravity, SemiExplicitEulerIntegrator
 // then the arm beside 1, 5, 10 and 20 free blocks stacked on a table (time per step against
 // the number of free objects).
-// Rounds alternate A, B, C, D, E; the medians are reported. Usage: world_bench [rounds] [seconds]
+// Rounds alternate A, B, C, D, E; the medians are reported.
+// Usage: world_bench [rounds] [seconds] [free-objects (that part only)]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -104,14 +106,51 @@ WorldSpec blocksSpec(int count) {
   return spec;
 }
 
-double runBlocks(int count, double seconds) {
-  auto world = SimWorld::create(blocksSpec(count));
+double median(std::vector<double> v);
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Simulated seconds per wall second and per CPU second of this thread (on a loaded machine
+/// the second is what a free core would give).
+/// The shipped blocks world (configs/world/blocks.yaml) when count < 0.
+std::pair<double, double> runBlocks(int count, double seconds) {
+  const std::string scene = std::string(RELACT_ROBOTS_DIR) + "/../world/blocks.yaml";
+  auto world = SimWorld::create(count >= 0 ? blocksSpec(count)
+                                           : parseWorldSpec(YAML::LoadFile(scene)["world"], scene));
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = threadCpuSeconds();
   for (double t = kTick; t <= seconds + 1e-9; t += kTick) {
     world->robot()->setReference(reference(t - kTick), Eigen::VectorXd());
     world->advanceTo(t);
   }
-  return seconds / wallSeconds(start);
+  return {seconds / wallSeconds(start), seconds / (threadCpuSeconds() - cpuStart)};
+}
+
+/// Time per step against the number of free objects, rounds alternating over the counts.
+void benchFreeObjects(int rounds, double seconds) {
+  const std::vector<int> counts{0, 1, 5, 10, 20, -1};  // 0: the baseline, arm and table
+  std::vector<std::vector<double>> wall(counts.size()), cpu(counts.size());
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      const auto [w, c] = runBlocks(counts[i], seconds);
+      wall[i].push_back(w);
+      cpu[i].push_back(c);
+    }
+  std::printf("\nfree objects (5 cm blocks stacked four high on a table, arm7 swaying beside them),"
+              " medians of %d rounds x %.0f s:\n", rounds, seconds);
+  std::printf("  free objects       wall: real-time factor  us/step   thread CPU: real-time factor"
+              "  us/step   CPU per step / 0 objects\n");
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const double w = median(wall[i]), c = median(cpu[i]);
+    const std::string label =
+        counts[i] >= 0 ? std::to_string(counts[i]) : "blocks.yaml (12)";
+    std::printf("  %16s   %16.1f x  %7.1f   %26.1f x  %7.1f   %5.2f\n", label.c_str(), w,
+                1e3 / w, c, 1e3 / c, median(cpu[0]) / c);
+  }
 }
 
 /// The same control law as relact's JointDriver, written the shortest way.
@@ -213,6 +252,10 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 7;
   const double seconds = argc > 2 ? std::atof(argv[2]) : 5.0;
+  if (argc > 3 && std::string(argv[3]) == "free-objects") {  // that part alone
+    benchFreeObjects(rounds, seconds);
+    return 0;
+  }
   std::vector<double> a, b, b2, c, e;
   for (int r = 0; r < rounds; ++r) {
     a.push_back(runRelact(false, seconds));
@@ -243,19 +286,6 @@ int main(int argc, char** argv) {
   std::printf("  relact layer cost, A vs B (B/A - 1)       %7.1f %%\n", 100 * (mb / ma - 1));
   std::printf("  A relative to E                           %7.2f\n", ma / me);
 
-  // Bigger worlds: the same arm and sway beside N free stacked blocks (issue 16), rounds
-  // alternating over N.
-  const std::vector<int> counts{1, 5, 10, 20};
-  std::vector<std::vector<double>> factors(counts.size());
-  for (int r = 0; r < rounds; ++r)
-    for (std::size_t i = 0; i < counts.size(); ++i)
-      factors[i].push_back(runBlocks(counts[i], seconds));
-  std::printf("\nfree objects (5 cm blocks stacked four high on a table, arm7 swaying beside them),"
-              " medians of %d rounds x %.0f s:\n", rounds, seconds);
-  std::printf("  free objects   real-time factor   us per step\n");
-  for (std::size_t i = 0; i < counts.size(); ++i) {
-    const double m = median(factors[i]);
-    std::printf("  %12d   %14.1f x   %11.1f\n", counts[i], m, 1e3 / m);
-  }
+  benchFreeObjects(rounds, seconds);
   return 0;
 }

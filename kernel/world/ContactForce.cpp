@@ -14,6 +14,23 @@ constexpr double kFrictionTransitionSpeed = 0.01;  // m/s
 
 }  // namespace
 
+void groupPairs(ContactData& data) {
+  auto key = [&data](const ContactPair& p) {
+    return std::make_pair(static_cast<int>(data.spheres[p.sphere].body), p.shape);
+  };
+  std::stable_sort(data.pairs.begin(), data.pairs.end(),
+                   [&key](const ContactPair& a, const ContactPair& b) { return key(a) < key(b); });
+  data.groups.clear();
+  for (int i = 0; i < static_cast<int>(data.pairs.size()); ++i) {
+    const ContactSphere& sphere = data.spheres[data.pairs[i].sphere];
+    if (data.groups.empty() || i == 0 || key(data.pairs[i]) != key(data.pairs[i - 1]))
+      data.groups.push_back({sphere.body, data.pairs[i].shape, i, 0, 0.0});
+    ContactGroup& group = data.groups.back();
+    ++group.count;
+    group.reach = std::max(group.reach, sphere.center.norm() + sphere.radius);
+  }
+}
+
 ContactForce::ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const ContactData& data)
     : matter_(matter), data_(data) {}
 
@@ -32,7 +49,13 @@ void ContactForce::record(const std::string& a, const std::string& b, double dep
   data_.touching.push_back({a, b, depth, at});
 }
 
-void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
+SimTK::Vec3 ContactForce::pointVelocity(SimTK::MobilizedBodyIndex body,
+                                        const SimTK::Vec3& point) const {
+  const SimTK::SpatialVec& v = bodyVelocities_[body];  // angular, linear of the body origin
+  return v[1] + v[0] % (point - bodyPoses_[body].p());
+}
+
+void ContactForce::applyPair(const ContactPair& pair,
                              const SimTK::Transform& shapePose,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
   const ContactSphere& sphere = data_.spheres[pair.sphere];
@@ -40,7 +63,6 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
   const SimTK::Vec3 center = bodyPoses_[sphere.body] * sphere.center;
   const SimTK::Vec3 local = ~shapePose * center;
   if (local.normSqr() > SimTK::square(shape.boundingRadius + sphere.radius)) return;
-  const SimTK::MobilizedBody& sphereBody = matter_.getMobilizedBody(sphere.body);
   const relact::ShapeDistance surface =
       relact::shapeDistanceLocal(shape.shape, Eigen::Vector3d(local[0], local[1], local[2]));
   const double depth = sphere.radius - surface.distance;
@@ -49,11 +71,8 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
       shapePose.R() * SimTK::Vec3(surface.normal.x(), surface.normal.y(), surface.normal.z());
   // Equal and opposite forces at one point on the shape's surface conserve momentum.
   const SimTK::Vec3 point = center - normal * (sphere.radius - depth);
-  const SimTK::MobilizedBody& shapeBody = matter_.getMobilizedBody(shape.body);
-  const SimTK::Vec3 onSphere = ~bodyPoses_[sphere.body] * point;
-  const SimTK::Vec3 onShape = ~bodyPoses_[shape.body] * point;
-  const SimTK::Vec3 velocity = sphereBody.findStationVelocityInGround(state, onSphere) -
-                               shapeBody.findStationVelocityInGround(state, onShape);
+  const SimTK::Vec3 velocity =
+      pointVelocity(sphere.body, point) - pointVelocity(shape.body, point);
   const double approach = -(~velocity * normal);
   const double normalForce = std::max(0.0, pair.stiffness * depth + pair.damping * approach);
   const SimTK::Vec3 slip = velocity - (~velocity * normal) * normal;
@@ -61,8 +80,10 @@ void ContactForce::applyPair(const SimTK::State& state, const ContactPair& pair,
   double frictionGain = std::min(maxFriction / kFrictionTransitionSpeed, pair.frictionDamping);
   if (frictionGain * slip.norm() > maxFriction) frictionGain = maxFriction / slip.norm();
   const SimTK::Vec3 force = normalForce * normal - frictionGain * slip;
-  sphereBody.applyForceToBodyPoint(state, onSphere, force, bodyForces);
-  shapeBody.applyForceToBodyPoint(state, onShape, -force, bodyForces);
+  // What MobilizedBody::applyForceToBodyPoint adds, from the poses cached above.
+  bodyForces[sphere.body] +=
+      SimTK::SpatialVec((point - bodyPoses_[sphere.body].p()) % force, force);
+  bodyForces[shape.body] -= SimTK::SpatialVec((point - bodyPoses_[shape.body].p()) % force, force);
   record(sphere.owner, shape.name, depth, point);
 }
 
@@ -71,17 +92,24 @@ void ContactForce::calcForce(const SimTK::State& state,
                              SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
   data_.touching.clear();
   if (data_.pairs.empty()) return;
-  // Each body's pose once per evaluation: Simbody's per-call cache lookup costs more than the
-  // sphere test it feeds.
+  // Each body's pose and velocity once per evaluation: Simbody's per-call cache lookup costs
+  // more than the sphere test it feeds.
   bodyPoses_.resize(matter_.getNumBodies());
-  for (SimTK::MobilizedBodyIndex b(0); b < matter_.getNumBodies(); ++b)
-    bodyPoses_[b] = matter_.getMobilizedBody(b).getBodyTransform(state);
+  bodyVelocities_.resize(matter_.getNumBodies());
+  for (SimTK::MobilizedBodyIndex b(0); b < matter_.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& body = matter_.getMobilizedBody(b);
+    bodyPoses_[b] = body.getBodyTransform(state);
+    bodyVelocities_[b] = body.getBodyVelocity(state);
+  }
   std::lock_guard<std::mutex> lock(data_.poseMutex);
-  for (const ContactPair& pair : data_.pairs) {
-    const ContactShape& shape = data_.shapes[pair.shape];
+  for (const ContactGroup& group : data_.groups) {
+    const ContactShape& shape = data_.shapes[group.shape];
     const SimTK::Transform& pose =
         shape.body == SimTK::GroundIndex ? shape.pose : bodyPoses_[shape.body];
-    applyPair(state, pair, pose, bodyForces);
+    const double reach = group.reach + shape.boundingRadius;
+    if ((bodyPoses_[group.body].p() - pose.p()).normSqr() > reach * reach) continue;
+    for (int i = group.first; i < group.first + group.count; ++i)
+      applyPair(data_.pairs[i], pose, bodyForces);
   }
 }
 

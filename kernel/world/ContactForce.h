@@ -38,14 +38,28 @@ struct ContactPair {
   double stiffness = 0, damping = 0, frictionDamping = 0;
 };
 
+/// The pairs between the spheres of one body and one shape (consecutive in ContactData::pairs),
+/// skipped together when the body's spheres cannot reach the shape: most of a cluttered
+/// world's pairs are far apart, and one test per body and shape is cheaper than one per sphere.
+struct ContactGroup {
+  SimTK::MobilizedBodyIndex body;
+  int shape = -1;
+  int first = 0, count = 0;  ///< into pairs
+  double reach = 0;          ///< largest |centre| + radius of the group's spheres (body frame)
+};
+
 struct ContactData {
   std::vector<ContactSphere> spheres;
   std::vector<ContactShape> shapes;
   std::vector<ContactPair> pairs;
+  std::vector<ContactGroup> groups;  ///< every pair in exactly one; see groupPairs
   double friction = 0.5;
   mutable std::mutex poseMutex;                       ///< guards shapes[i].pose of fixed objects
   mutable std::vector<relact::ContactInfo> touching;  ///< of the last evaluation
 };
+
+/// Sorts data.pairs by (sphere body, shape) and fills data.groups.
+void groupPairs(ContactData& data);
 
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
@@ -57,15 +71,18 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
-  void applyPair(const SimTK::State& state, const ContactPair& pair,
-                 const SimTK::Transform& shapePose,
+  void applyPair(const ContactPair& pair, const SimTK::Transform& shapePose,
                  SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
   void record(const std::string& a, const std::string& b, double depth,
               const SimTK::Vec3& point) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const ContactData& data_;
+  /// World velocity of a point moving with `body`, from bodyVelocities_.
+  SimTK::Vec3 pointVelocity(SimTK::MobilizedBodyIndex body, const SimTK::Vec3& point) const;
+
   mutable std::vector<SimTK::Transform> bodyPoses_;  ///< by MobilizedBodyIndex, per evaluation
+  mutable std::vector<SimTK::SpatialVec> bodyVelocities_;  ///< ground frame, per evaluation
 };
 
 }  // namespace relact::internal

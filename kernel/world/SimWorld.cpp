@@ -300,6 +300,7 @@ void SimWorld::Impl::setUpContactPairs(const SimTK::State& state) {
       contact.pairs.push_back(pair);
     }
   }
+  groupPairs(contact);
 }
 
 void SimWorld::Impl::makeIntegrator(const SimTK::State& initial) {
@@ -504,10 +505,14 @@ std::unique_ptr<SimWorld> SimWorld::create(const WorldSpec& spec) {
 
 void SimWorld::advanceTo(double t) {
   std::lock_guard<std::mutex> lock(impl_->stepMutex);
+  bool stepped = false;
   while (static_cast<double>(impl_->steps + 1) * impl_->step <= t + 1e-9 * impl_->step) {
     impl_->stepOnce();
-    impl_->updateSnapshot();
+    stepped = true;
   }
+  // Readers see the world at the times the kernel advances to; a snapshot per internal step
+  // (copies of every pose, name and contact) cost a fifth of a cluttered world's step.
+  if (stepped) impl_->updateSnapshot();
 }
 
 void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
