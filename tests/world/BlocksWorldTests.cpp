@@ -43,7 +43,8 @@ TEST_SUITE("world.blocks") {
         const std::string above = "b" + std::to_string(4 * tower + level);
         bool touching = false;
         for (const ContactInfo& c : world->contacts())
-          touching |= (c.bodyA == below && c.bodyB == above) || (c.bodyA == above && c.bodyB == below);
+          touching |= (c.bodyA == below && c.bodyB == above) ||
+                      (c.bodyA == above && c.bodyB == below);
         CHECK_MESSAGE(touching, above << " on " << below);
       }
   }

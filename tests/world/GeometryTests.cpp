@@ -43,7 +43,8 @@ Shape shapeOf(ShapeType type) {
 Eigen::Isometry3d randomRotation(std::mt19937& rng) {
   std::normal_distribution<double> n(0, 1);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+  pose.linear() =
+      Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
   return pose;
 }
 
@@ -149,9 +150,10 @@ TEST_SUITE("world.geometry") {
         CHECK(surface.dot(dir) <= supportLocal(s, dir) + 1e-12);
         // The bounding capsule contains it.
         const Eigen::Vector3d ab = capsule.b - capsule.a;
-        const double u = ab.squaredNorm() > 0
-                             ? std::clamp((surface - capsule.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
-                             : 0.0;
+        const double u =
+            ab.squaredNorm() > 0
+                ? std::clamp((surface - capsule.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                : 0.0;
         CHECK((surface - capsule.a - u * ab).norm() <= capsule.radius + 1e-12);
         // A ray that starts inside enters at once; one that passes by misses.
         CHECK(rayEntryLocal(s, Eigen::Vector3d::Zero(), dir) == 0.0);

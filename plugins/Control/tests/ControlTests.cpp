@@ -102,7 +102,8 @@ TEST_CASE("pos: a target inside a fixed object is warned about at configure time
   Harness clear(scenario(kObjects), {CONTROL_PLUGIN}, options());
   clear.fact("(Control pos endeff block){ tol=.01 offset=[0,0,0.15] }");
   clear.tick();
-  for (const std::string& line : clear.log()) CHECK(line.find("inside fixed object") == std::string::npos);
+  for (const std::string& line : clear.log())
+    CHECK(line.find("inside fixed object") == std::string::npos);
 }
 
 TEST_CASE("pos: the same point without the box is reached") {
