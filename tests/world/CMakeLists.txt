@@ -9,7 +9,11 @@ add_executable(world_tests
   ContactTests.cpp
   InertiaRepairTests.cpp
   FloorTests.cpp
-  MeshTests.cpp)
+  MeshTests.cpp
+  GeometryTests.cpp
+  MarkerTests.cpp
+  VisualCollisionTests.cpp
+  BlocksWorldTests.cpp)
 target_link_libraries(world_tests PRIVATE relact::world ${Simbody_LIBRARIES} doctest::doctest
                                          Threads::Threads)
 target_compile_options(world_tests PRIVATE -UNDEBUG)
@@ -17,6 +21,6 @@ target_compile_definitions(world_tests PRIVATE
   RELACT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/configs/robots"
   RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}"
   RELACT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-foreach(suite spec urdf kinematics dynamics contact robots)
+foreach(suite spec urdf kinematics dynamics contact robots geometry blocks)
   add_test(NAME world.${suite} COMMAND world_tests --test-suite=world.${suite})
 endforeach()
