@@ -4,10 +4,12 @@
 //      where no rule matches;
 //  (c) the closure again, also reading every change event's text and predicate (as the kernel
 //      does);
-//  (d) whole processes, relact and CLIPS alternating: loading an original-format fact file of N
-//      facts, and a sequential retract-and-assert chain of N rule firings over it (wall time
-//      and peak resident memory of each process, from wait4's rusage).
+//  (d) whole processes, relact and CLIPS alternating, on N facts: loading a fact file (original
+//      format; YAML, a scenario's facts list), a sequential retract-and-assert chain of N rule
+//      firings, a three-way join, a join with negation (wall time and peak resident memory of
+//      each process, from wait4's rusage, as /usr/bin/time -v reports them).
 // Usage: relational_bench [--repeats R] [--sizes 100,200,500,1000] [--chains 100000,1000000]
+//                         [--workloads load,yaml,chain,join3,negjoin]
 //                         [--processes-only] [--no-clips] [--clips PATH]
 // Pin it for stable numbers: taskset -c 0 relational_bench
 #include <malloc.h>
@@ -27,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Scenario.h"
 #include "relational/FactParser.h"
 #include "relational/ForwardChainer.h"
 #include "relational/RuleParser.h"
@@ -328,32 +331,103 @@ void benchOneFact(int stateSize, int operations, int repeats) {
               "remove + run (median)", median(removeMedians) * 1e6);
 }
 
-// ---- (d) whole processes: a fact file loaded, a sequential chain run -----------------------
+// ---- (d) whole processes: fact files loaded, rule workloads run ------------------------------
 
-const char* kWalkRule = "Rule walk { X, Y, { (at X) (next X Y) } { (at X)! (at Y) } }\n";
+/// One whole-process workload: a fact file of about n facts, the rules run on it (none: the load
+/// alone), and what the state holds at the end.
+struct Workload {
+  const char* name;
+  const char* rules;       // original format; "" loads the facts only
+  const char* clipsRules;  // the same rules for CLIPS
+  bool yaml;               // relact reads the facts from a scenario's `facts:` list
+  void (*writeFacts)(std::ostream& out, int n);
+  long (*factsAtEnd)(int n);
+  long (*firings)(int n);
+};
 
-/// An original-format fact file (also a CLIPS load-facts file): a chain of n `next` facts and a
-/// token at its start.
-std::string writeChainFile(int n) {
-  std::string path =
-      "/tmp/relact-bench-chain-" + std::to_string(getpid()) + "-" + std::to_string(n) + ".facts";
-  std::ofstream out(path);
+/// A chain of n `next` facts and a token at its start.
+void chainFacts(std::ostream& out, int n) {
   for (int i = 0; i < n; ++i) out << "(next " << node(i) << " " << node(i + 1) << ")\n";
   out << "(at " << node(0) << ")\n";
+}
+
+/// n/3 independent paths p-q-r of three facts each.
+void joinFacts(std::ostream& out, int n) {
+  for (int i = 0; i < n / 3; ++i)
+    out << "(p x" << i << " y" << i << ")\n(q y" << i << " z" << i << ")\n(r z" << i << " w" << i
+        << ")\n";
+}
+
+/// n/2 facts (p xI yI) and, for every even I, (q yI): half of the p facts are blocked.
+void negationFacts(std::ostream& out, int n) {
+  for (int i = 0; i < n / 2; ++i) {
+    out << "(p x" << i << " y" << i << ")\n";
+    if (i % 2 == 0) out << "(q y" << i << ")\n";
+  }
+}
+
+const Workload kWorkloads[] = {
+    {"load", "", "", false, chainFacts, [](int n) { return n + 1L; }, [](int) { return 0L; }},
+    {"yaml", "", "", true, chainFacts, [](int n) { return n + 1L; }, [](int) { return 0L; }},
+    // A sequential retract-and-assert chain: n firings, each in its own chaining iteration.
+    {"chain", "Rule walk { X, Y, { (at X) (next X Y) } { (at X)! (at Y) } }\n",
+     "(defrule walk ?f <- (at ?x) (next ?x ?y) => (retract ?f) (assert (at ?y)))\n", false,
+     chainFacts, [](int n) { return n + 1L; }, [](int n) { return static_cast<long>(n); }},
+    // A three-way join: each path p-q-r derives one t.
+    {"join3", "Rule join3 { X, Y, Z, W, { (p X Y) (q Y Z) (r Z W) } { (t X W) } }\n",
+     "(defrule join3 (p ?x ?y) (q ?y ?z) (r ?z ?w) => (assert (t ?x ?w)))\n", false, joinFacts,
+     [](int n) { return 4L * (n / 3); }, [](int n) { return n / 3L; }},
+    // A join with negation: the p facts whose y has no q.
+    {"negjoin", "Rule free { X, Y, { (p X Y) (q Y)! } { (free X) } }\n",
+     "(defrule free (p ?x ?y) (not (q ?y)) => (assert (free ?x)))\n", false, negationFacts,
+     [](int n) {
+       long m = n / 2;
+       return m + (m + 1) / 2 + m / 2;
+     },
+     [](int n) { return (n / 2L) / 2; }},
+};
+
+const Workload* findWorkload(const std::string& name) {
+  for (const Workload& w : kWorkloads)
+    if (name == w.name) return &w;
+  return nullptr;
+}
+
+/// The workload's facts in the original format (also a CLIPS load-facts file) and, for a YAML
+/// workload, as a scenario with the same facts.
+std::string writeFactFile(const Workload& w, int n, bool yaml) {
+  std::string path = "/tmp/relact-bench-" + std::string(w.name) + "-" + std::to_string(getpid()) +
+                     "-" + std::to_string(n) + (yaml ? ".yaml" : ".facts");
+  std::ofstream out(path);
+  if (!yaml) {
+    w.writeFacts(out, n);
+    return path;
+  }
+  std::ostringstream facts;
+  w.writeFacts(facts, n);
+  std::istringstream lines(facts.str());
+  out << "name: bench\nfacts:\n";
+  for (std::string line; std::getline(lines, line);) out << "  - \"" << line << "\"\n";
   return path;
 }
 
-/// Child mode: load the file into a state (as the kernel loads a scenario's facts) and, if
-/// `chain`, run the walk rule with the default settings to its fixpoint.
-int processMode(const std::string& path, bool chain) {
+/// Child mode: load the file into a state (as the kernel loads a scenario's facts) and run the
+/// workload's rules with the default settings to their fixpoint.
+int processMode(const std::string& name, const std::string& path) {
+  const Workload* w = findWorkload(name);
+  if (!w) return 2;
   RelationalState state;
-  for (const Fact& fact : loadFactFile(path)) state.add(fact);
+  if (w->yaml) {
+    for (const Fact& fact : loadScenario(path).facts) state.add(fact);
+  } else {
+    for (const Fact& fact : loadFactFile(path)) state.add(fact);
+  }
   double firings = 0;
-  if (chain) {
-    ForwardChainer chainer(parseRuleText(kWalkRule, "walk.g"));
+  if (*w->rules) {
+    ForwardChainer chainer(parseRuleText(w->rules, std::string(w->name) + ".g"));
     ChainResult result = chainer.run(state);
     if (!result.fixpoint) {
-      std::fprintf(stderr, "chain: %s\n", result.error.c_str());
+      std::fprintf(stderr, "%s: %s\n", w->name, result.error.c_str());
       return 1;
     }
     firings = result.firings;
@@ -400,43 +474,54 @@ bool runProcess(const std::vector<std::string>& args, ProcessSample& sample) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-/// A CLIPS script for the same work: load-facts, and (chain) the walk rule run to the end.
-std::string writeClipsScript(const std::string& factFile, bool chain) {
-  std::string path = factFile + (chain ? ".chain.clp" : ".load.clp");
+/// A CLIPS script for the same work: load-facts, and the rules run to the end.
+std::string writeClipsScript(const Workload& w, const std::string& factFile) {
+  std::string path = factFile + "." + w.name + ".clp";
   std::ofstream out(path);
-  if (chain) out << "(defrule walk ?f <- (at ?x) (next ?x ?y) => (retract ?f) (assert (at ?y)))\n";
+  out << w.clipsRules;
   out << "(load-facts \"" << factFile << "\")\n";
-  if (chain) out << "(run)\n";
+  if (*w.clipsRules) out << "(run)\n";
   out << "(printout t \"FACTS \" (length$ (get-fact-list)) crlf)\n(exit)\n";
   return path;
 }
 
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  in >> one;
+  return one;
+}
+
 void benchProcesses(const std::vector<int>& sizes, int repeats, const std::string& clips,
-                    bool useClips) {
+                    bool useClips, const std::vector<std::string>& only) {
   std::printf(
-      "\n(d) whole processes (median of %d, alternating relact and CLIPS): load an "
-      "original-format fact file of N facts; then also run a sequential retract-and-assert "
-      "chain of N firings on it (default settings)\n",
+      "\n(d) whole processes (median of %d, alternating relact and CLIPS), each loading a fact "
+      "file of N facts (yaml: relact reads them from a scenario's facts list, CLIPS from the "
+      "original format) and running its rules with the default settings\n",
       repeats);
-  std::printf("%8s %6s | %9s %8s | %9s %8s | %7s %6s\n", "N", "work", "relact s", "peak MB",
-              "CLIPS s", "peak MB", "time x", "mem x");
+  std::printf("%8s %8s | %9s %8s | %9s %8s | %7s %6s | %s\n", "N", "work", "relact s", "peak MB",
+              "CLIPS s", "peak MB", "time x", "mem x", "load avg");
   std::string self = "/proc/" + std::to_string(getpid()) + "/exe";
   if (char* resolved = realpath(self.c_str(), nullptr)) {  // the children run from /tmp paths too
     self = resolved;
     std::free(resolved);
   }
   for (int n : sizes) {
-    std::string file = writeChainFile(n);
-    for (bool chain : {false, true}) {
-      std::string script = writeClipsScript(file, chain);
+    for (const Workload& w : kWorkloads) {
+      if (!only.empty() && std::find(only.begin(), only.end(), w.name) == only.end()) continue;
+      const std::string file = writeFactFile(w, n, false);
+      const std::string ourFile = w.yaml ? writeFactFile(w, n, true) : file;
+      const std::string script = writeClipsScript(w, file);
+      const std::string before = loadAverage();
       std::vector<double> ours, oursMb, theirs, theirsMb;
       bool clipsOk = useClips;
       for (int r = 0; r < repeats; ++r) {
         ProcessSample sample;
-        if (!runProcess({self, chain ? "--process-chain" : "--process-load", file}, sample) ||
-            sample.out.find("FACTS " + std::to_string(n + 1)) == std::string::npos ||
-            (chain && sample.out.find("FIRINGS " + std::to_string(n)) == std::string::npos)) {
-          std::fprintf(stderr, "(d): the relact child for n=%d failed: %s\n", n,
+        if (!runProcess({self, "--process", w.name, ourFile}, sample) ||
+            sample.out.find("FACTS " + std::to_string(w.factsAtEnd(n)) + " ") ==
+                std::string::npos ||
+            sample.out.find("FIRINGS " + std::to_string(w.firings(n))) == std::string::npos) {
+          std::fprintf(stderr, "(d): the relact child for %s n=%d failed: %s\n", w.name, n,
                        sample.out.c_str());
           std::exit(1);
         }
@@ -445,23 +530,26 @@ void benchProcesses(const std::vector<int>& sizes, int repeats, const std::strin
         if (clipsOk &&
             (clipsOk = runProcess({clips, "-f2", script}, sample) &&
                        // CLIPS 6.30 counts its (initial-fact) too
-                       sample.out.find("FACTS " + std::to_string(n + 2)) != std::string::npos)) {
+                       sample.out.find("FACTS " + std::to_string(w.factsAtEnd(n) + 1)) !=
+                           std::string::npos)) {
           theirs.push_back(sample.seconds);
           theirsMb.push_back(sample.peakMb);
         }
       }
       std::remove(script.c_str());
+      std::remove(file.c_str());
+      if (ourFile != file) std::remove(ourFile.c_str());
       double t = median(ours), m = median(oursMb);
-      std::printf("%8d %6s | %9.3f %8.1f |", n, chain ? "chain" : "load", t, m);
+      std::printf("%8d %8s | %9.3f %8.1f |", n, w.name, t, m);
       if (clipsOk) {
         double c = median(theirs), cm = median(theirsMb);
-        std::printf(" %9.3f %8.1f | %6.2fx %5.2fx\n", c, cm, c / t, cm / m);
+        std::printf(" %9.3f %8.1f | %6.2fx %5.2fx |", c, cm, c / t, cm / m);
       } else {
-        std::printf(" %9s %8s | %7s %6s\n", "-", "-", "-", "-");
+        std::printf(" %9s %8s | %7s %6s |", "-", "-", "-", "-");
       }
+      std::printf(" %s-%s\n", before.c_str(), loadAverage().c_str());
       std::fflush(stdout);
     }
-    std::remove(file.c_str());
   }
 }
 
@@ -473,6 +561,13 @@ std::vector<int> parseSizes(const std::string& text) {
   return sizes;
 }
 
+std::vector<std::string> parseNames(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) names.push_back(item);
+  return names;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -481,6 +576,7 @@ int main(int argc, char** argv) {
   int repeats = 5;
   std::string clips = "/usr/bin/clips";
   bool useClips = true, processesOnly = false;
+  std::vector<std::string> workloads;  // of (d); empty: all
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg == "--repeats" && i + 1 < argc)
@@ -489,8 +585,10 @@ int main(int argc, char** argv) {
       sizes = parseSizes(argv[++i]);
     else if (arg == "--chains" && i + 1 < argc)
       chains = parseSizes(argv[++i]);
-    else if ((arg == "--process-load" || arg == "--process-chain") && i + 1 < argc)
-      return processMode(argv[i + 1], arg == "--process-chain");
+    else if (arg == "--process" && i + 2 < argc)  // a child of (d)
+      return processMode(argv[i + 1], argv[i + 2]);
+    else if (arg == "--workloads" && i + 1 < argc)
+      workloads = parseNames(argv[++i]);
     else if (arg == "--clips" && i + 1 < argc)
       clips = argv[++i];
     else if (arg == "--processes-only")
@@ -508,7 +606,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: %s [--repeats R] [--sizes 100,200,500,1000] "
-                   "[--chains 100000,1000000] [--processes-only] [--no-clips] [--clips PATH]\n",
+                   "[--chains 100000,1000000] [--workloads load,yaml,chain,join3,negjoin] "
+                   "[--processes-only] [--no-clips] [--clips PATH]\n",
                    argv[0]);
       return 2;
     }
@@ -522,6 +621,6 @@ int main(int argc, char** argv) {
     benchClosure(sizes, repeats, clips, useClips);
     benchOneFact(100000, 20000, repeats);
   }
-  benchProcesses(chains, repeats, clips, useClips);
+  benchProcesses(chains, repeats, clips, useClips, workloads);
   return 0;
 }

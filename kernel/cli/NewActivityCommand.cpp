@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/Kernel.h"
+#include "relact/State.h"
 
 namespace relact::internal {
 namespace fs = std::filesystem;
@@ -57,15 +58,6 @@ const std::set<std::string>& cmakeReservedTargets() {
   return names;
 }
 
-bool isStateName(const std::string& name) {
-  static const std::set<std::string> states = {"configure", "running", "conv", "abort",
-                                               "error", "fileerr", "moveerr"};
-  if (states.count(name)) return true;
-  // User states print as s<N> (docs/activities.md).
-  return name.size() > 1 && name[0] == 's' &&
-         std::all_of(name.begin() + 1, name.end(), [](unsigned char c) { return std::isdigit(c); });
-}
-
 /// Why `name` cannot be an activity type (a C++ class, a fact symbol, a CMake target); empty
 /// when it can.
 std::string nameProblem(const std::string& name) {
@@ -80,7 +72,7 @@ std::string nameProblem(const std::string& name) {
   if (name[0] == '_' || name.find("__") != std::string::npos)
     return "'" + name + "' is reserved in C++ (a leading '_' or a '__')";
   if (cppKeywords().count(name)) return "'" + name + "' is a C++ keyword";
-  if (isStateName(name))
+  if (relact::isStateName(name))
     return "'" + name + "' is a state name: every (" + name + " X) state fact would start it";
   if (cmakeReservedTargets().count(name)) return "'" + name + "' is a target name CMake reserves";
   std::string lower = name;

@@ -1,19 +1,13 @@
 #pragma once
-// Matching a fact against a pattern as the kernel matches goal and fail facts.
-#include <string>
-
-#include "relational/Fact.h"
+// The shell matches the scenario's goal and fail facts and its timeline filters with the one
+// fact pattern of the kernel (docs/facts-and-rules.md, "Patterns").
+#include "relational/FactPattern.h"
 
 namespace relact::internal {
 
-/// Same arity, and each symbol equal, '_' or a variable '?X'.
+/// Whether `fact` matches `pattern` (a repeated `?X` must stand for the same symbol).
 inline bool matchesPattern(const Fact& pattern, const Fact& fact) {
-  if (pattern.symbols.size() != fact.symbols.size()) return false;
-  for (std::size_t i = 0; i < fact.symbols.size(); ++i) {
-    const std::string& p = pattern.symbols[i];
-    if (p != "_" && p[0] != '?' && p != fact.symbols[i]) return false;
-  }
-  return true;
+  return FactPattern(pattern).matches(fact);
 }
 
 }  // namespace relact::internal

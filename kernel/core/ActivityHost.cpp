@@ -8,10 +8,9 @@ namespace relact::internal {
 namespace fs = std::filesystem;
 
 std::vector<std::string> stateTupleFor(int statenum, const std::vector<std::string>& activity) {
-  const char* name = stateNameOrNull(statenum);
   std::vector<std::string> tuple;
   tuple.reserve(activity.size() + 1);
-  tuple.push_back(name ? name : "s" + std::to_string(statenum));
+  tuple.push_back(relact::stateName(statenum));
   tuple.insert(tuple.end(), activity.begin(), activity.end());
   return tuple;
 }
@@ -191,7 +190,7 @@ std::string ActivityHost::applyFact(const std::string& text) {
 
 int ActivityHost::truth(const std::string& text, std::string* error) {
   try {
-    return services_.state->matches(parseFact(withParentheses(text), key_).symbols) ? 1 : 0;
+    return services_.state->matches(FactPattern(parseFact(withParentheses(text), key_))) ? 1 : 0;
   } catch (const std::exception& e) {
     if (error) *error = std::string("isTrue: ") + e.what();
     return -1;
@@ -200,7 +199,7 @@ int ActivityHost::truth(const std::string& text, std::string* error) {
 
 std::vector<std::string> ActivityHost::query(const std::string& pattern, std::string* error) {
   try {
-    return services_.state->query(parseFact(pattern, key_).symbols);
+    return services_.state->query(FactPattern(parseFact(pattern, key_)));
   } catch (const std::exception& e) {
     if (error) *error = std::string("query: ") + e.what();
     return {};

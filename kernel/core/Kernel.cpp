@@ -297,16 +297,10 @@ void Kernel::publish(const StateChange& change) {
 }
 
 bool Kernel::matches(const ChangedFact& fact, const Fact& pattern) const {
-  if (pattern.symbols.empty()) return false;
-  const std::string& head = pattern.symbols.front();
-  if (head != "_" && head[0] != '?' && head != fact.predicate()) return false;
-  const Fact& f = fact.get();
-  if (pattern.symbols.size() != f.symbols.size()) return false;
-  for (std::size_t i = 0; i < pattern.symbols.size(); ++i) {
-    const std::string& p = pattern.symbols[i];
-    if (p != "_" && p[0] != '?' && p != f.symbols[i]) return false;
-  }
-  return true;
+  // Most events of a rule run differ in the predicate: those are turned away before the pattern
+  // is compiled (until the run monitor holds the goal and fail patterns compiled).
+  if (!FactPattern::mayMatchPredicate(pattern, fact.predicate())) return false;
+  return FactPattern(pattern).matches(fact);
 }
 
 void Kernel::react(const StateChange& change) {

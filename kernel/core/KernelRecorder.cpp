@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <set>
 #include <sstream>
 
 #include "core/Kernel.h"
+#include "relact/State.h"
 #include "relational/FactParser.h"
 #include "world/WorldSpec.h"
 
@@ -25,13 +25,6 @@ const char* levelName(LogLevel level) {
     case LogLevel::Error: return "error";
   }
   return "?";
-}
-
-bool isStateName(const std::string& s) {
-  static const std::set<std::string> names{"configure", "running", "conv",   "abort",
-                                           "error",     "fileerr", "moveerr"};
-  if (names.count(s)) return true;
-  return s.size() > 1 && s[0] == 's' && s.find_first_not_of("0123456789", 1) == std::string::npos;
 }
 
 std::string predicateOf(const std::string& fact) {
@@ -101,7 +94,7 @@ struct KernelRecorder::Impl {
     bool added = e.op == ChangeOp::Add;
     recorder.recordFact(e.time, added, e.fact);
     std::string predicate = predicateOf(e.fact);
-    if (isStateName(predicate)) recordState(e, added);
+    if (relact::isStateName(predicate)) recordState(e, added);
     if (added && (predicate == "conv" || predicate == "runTrajectory")) scanTrajectories(e.time);
   }
 

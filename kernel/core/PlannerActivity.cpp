@@ -5,7 +5,9 @@
 
 #include "common/InputError.h"
 #include "planning/DomainReader.h"
+#include "relact/State.h"
 #include "relational/FactParser.h"
+#include "relational/FactPattern.h"
 
 namespace relact::internal {
 
@@ -77,10 +79,13 @@ void PlannerActivity::readParameters() {
 
 void PlannerActivity::readActionMap() {
   // The kernel puts the scenario's planning.actions into the state as facts.
-  for (const std::string& text : query("(planning_action _)")) {
+  const char* pattern = "(planning_action ?action)";
+  const FactPattern action = FactPattern::parse(pattern);
+  for (const std::string& text : query(pattern)) {
     Fact f = parseFact(text);
-    if (f.symbols.size() == 2 && f.params.string("activity"))
-      actions_[f.symbols[1]] = *f.params.string("activity");
+    std::optional<PatternBindings> bound = action.match(f);
+    if (bound && f.params.string("activity"))
+      actions_[bound->front().second] = *f.params.string("activity");
   }
 }
 
@@ -236,9 +241,10 @@ void PlannerActivity::activitySpinnerStep(double dt) {
   bool changed = false;
   for (auto it = running_.begin(); it != running_.end();) {
     const std::string& t = it->second.tuple;
-    int outcome = isTrue("(conv " + t + ")") ? 0 : -2;
-    for (const char* failure : {"fileerr", "moveerr", "error", "abort"})
-      if (outcome == -2 && isTrue(std::string("(") + failure + " " + t + ")")) outcome = -1;
+    int outcome = isTrue("(" + relact::stateName(relact::CONV) + " " + t + ")") ? 0 : -2;
+    for (int state = relact::CONFIGURE; state <= relact::MOVEERR && outcome == -2; ++state)
+      if (relact::isFailureState(state) && isTrue("(" + relact::stateName(state) + " " + t + ")"))
+        outcome = -1;
     if (outcome == -2) {
       ++it;
       continue;

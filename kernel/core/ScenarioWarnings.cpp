@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/PluginLibrary.h"
+#include "relational/FactPattern.h"
 #include "relact/ParamCheck.h"
 
 namespace relact::internal {
@@ -13,49 +14,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A symbol that matches any other: `_`, `?X`, or a variable the rule declares.
-bool isWildcard(const std::string& symbol, const std::vector<std::string>& vars) {
-  return symbol == "_" || (!symbol.empty() && symbol[0] == '?') ||
-         std::find(vars.begin(), vars.end(), symbol) != vars.end();
-}
-
-struct Pattern {
-  const Fact* fact;
-  const std::vector<std::string>* vars;
-};
-
-/// Whether the pattern can match the fact for some binding (bindings are not kept consistent
-/// across positions: the warning must never be wrong about a fact that is read).
-bool canMatch(const Pattern& reader, const Pattern& written) {
-  const auto& r = reader.fact->symbols;
-  const auto& w = written.fact->symbols;
-  if (r.size() != w.size()) return false;
-  for (std::size_t i = 0; i < r.size(); ++i)
-    if (r[i] != w[i] && !isWildcard(r[i], *reader.vars) && !isWildcard(w[i], *written.vars))
-      return false;
-  return true;
-}
-
-std::vector<Pattern> readers(const Scenario& s, const std::vector<std::string>& none) {
-  std::vector<Pattern> out;
+/// Rule conditions, the goal, fail patterns and `when` facts: what the scenario reads.
+std::vector<FactPattern> readers(const Scenario& s) {
+  std::vector<FactPattern> out;
   for (const Rule& rule : s.rules)
-    for (const Fact& c : rule.conditions) out.push_back({&c, &rule.vars});
-  if (s.goal) out.push_back({&*s.goal, &none});
-  for (const Fact& f : s.fail) out.push_back({&f, &none});
+    for (const Fact& c : rule.conditions) out.emplace_back(c, rule.vars);
+  if (s.goal) out.emplace_back(*s.goal);
+  for (const Fact& f : s.fail) out.emplace_back(f);
   for (const ScriptedEvent& e : s.events)
-    if (e.when) out.push_back({&*e.when, &none});
+    if (e.when) out.emplace_back(*e.when);
   return out;
 }
 
-std::vector<Pattern> writtenFacts(const Scenario& s, const std::vector<std::string>& none) {
-  std::vector<Pattern> out;
-  for (const Fact& f : s.facts) out.push_back({&f, &none});
-  for (const Fact& f : s.rules.facts()) out.push_back({&f, &none});
+/// The facts the scenario adds, a rule's effects with the rule's variables.
+std::vector<FactPattern> writtenFacts(const Scenario& s) {
+  std::vector<FactPattern> out;
+  for (const Fact& f : s.facts) out.emplace_back(f);
+  for (const Fact& f : s.rules.facts()) out.emplace_back(f);
   for (const Rule& rule : s.rules)
     for (const Fact& e : rule.effects)
-      if (!e.negated) out.push_back({&e, &rule.vars});
+      if (!e.negated) out.emplace_back(e, rule.vars);
   for (const ScriptedEvent& e : s.events)
-    if (e.fact && !e.fact->negated) out.push_back({&*e.fact, &none});
+    if (e.fact && !e.fact->negated) out.emplace_back(*e.fact);
   return out;
 }
 
@@ -63,19 +43,19 @@ std::vector<Pattern> writtenFacts(const Scenario& s, const std::vector<std::stri
 
 std::vector<std::string> unreadActivityLikeFacts(const Scenario& scenario,
                                                  const std::vector<std::string>& types) {
-  const std::vector<std::string> none;
-  const std::vector<Pattern> read = readers(scenario, none);
+  const std::vector<FactPattern> read = readers(scenario);
   std::vector<std::string> warnings, warned;
-  for (const Pattern& w : writtenFacts(scenario, none)) {
-    const std::string& predicate = w.fact->symbols.front();
-    if (isWildcard(predicate, *w.vars)) continue;
+  for (const FactPattern& w : writtenFacts(scenario)) {
+    if (!w.predicate()) continue;
+    const std::string& predicate = *w.predicate();
     if (std::find(types.begin(), types.end(), predicate) != types.end()) continue;
     const std::string guess = closestName(predicate, types);
     const bool capitalised = std::isupper(static_cast<unsigned char>(predicate.front())) != 0;
     if (guess.empty() && !capitalised) continue;
-    if (std::any_of(read.begin(), read.end(), [&](const Pattern& r) { return canMatch(r, w); }))
+    // Whether some reader can match the fact for some binding of the rules' variables.
+    if (std::any_of(read.begin(), read.end(), [&](const FactPattern& r) { return r.canUnify(w); }))
       continue;
-    const std::string text = w.fact->tupleString();
+    const std::string text = w.fact().tupleString();
     if (std::find(warned.begin(), warned.end(), text) != warned.end()) continue;
     warned.push_back(text);
     warnings.push_back(scenario.file + ": " + text + " starts no activity: no activity type '" +

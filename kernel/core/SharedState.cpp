@@ -10,12 +10,6 @@ std::string withParentheses(const std::string& text) {
   return "(" + text + ")";
 }
 
-bool isPattern(const std::vector<std::string>& tuple) {
-  for (const std::string& s : tuple)
-    if (s == "_" || (!s.empty() && s[0] == '?')) return true;
-  return false;
-}
-
 bool SharedState::apply(const Fact& fact) {
   std::unique_lock<std::shared_mutex> lock(mutex_);
   return state_.apply(fact);
@@ -27,12 +21,19 @@ bool SharedState::contains(const std::vector<std::string>& tuple) const {
 }
 
 bool SharedState::matches(const std::vector<std::string>& pattern) const {
+  return matches(FactPattern(Fact{pattern, {}, std::nullopt, false}));
+}
+
+bool SharedState::matches(const FactPattern& pattern) const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
-  if (!isPattern(pattern)) return state_.contains(pattern);
-  return !state_.query(pattern).empty();
+  return state_.matches(pattern);
 }
 
 std::vector<std::string> SharedState::query(const std::vector<std::string>& pattern) const {
+  return query(FactPattern(Fact{pattern, {}, std::nullopt, false}));
+}
+
+std::vector<std::string> SharedState::query(const FactPattern& pattern) const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
   std::vector<std::string> out;
   for (const Fact* f : state_.query(pattern)) out.push_back(toString(*f));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "relational/FactPattern.h"
 #include "relational/ForwardChainer.h"
 #include "relational/RelationalState.h"
 
@@ -17,8 +18,12 @@ class SharedState {
   /// Adds the fact, or removes it when negated. Returns whether the state changed.
   bool apply(const Fact& fact);
   bool contains(const std::vector<std::string>& tuple) const;
-  /// True when some fact matches the pattern (variables '?X', wildcard '_').
+  /// True when some fact matches the pattern (docs/facts-and-rules.md, "Patterns").
+  bool matches(const FactPattern& pattern) const;
+  /// matches() of a tuple pattern (variables '?X', wildcard '_').
   bool matches(const std::vector<std::string>& pattern) const;
+  /// The texts of the facts that match.
+  std::vector<std::string> query(const FactPattern& pattern) const;
   std::vector<std::string> query(const std::vector<std::string>& pattern) const;
   std::vector<std::string> sortedFacts() const;
   std::size_t size() const;
@@ -39,8 +44,5 @@ class SharedState {
 
 /// The thesis writes queries without parentheses: isTrue("conv KOMO") means "(conv KOMO)".
 std::string withParentheses(const std::string& text);
-
-/// True when the fact's tuple has a variable or wildcard and so is a pattern.
-bool isPattern(const std::vector<std::string>& tuple);
 
 }  // namespace relact::internal

@@ -11,10 +11,6 @@ namespace {
 
 std::atomic<std::uint64_t> nextIdentity{1};
 
-bool isVariable(const std::string& symbol) {
-  return symbol.size() > 1 && symbol[0] == '?';
-}
-
 constexpr std::uint32_t kMaxArity = 0xffff;
 
 }  // namespace
@@ -273,36 +269,39 @@ const Fact* RelationalState::find(const std::vector<std::string>& tuple) const {
 }
 
 std::vector<const Fact*> RelationalState::query(const std::vector<std::string>& pattern) const {
+  Fact tuple;
+  tuple.symbols = pattern;
+  return query(FactPattern(tuple));
+}
+
+std::vector<const Fact*> RelationalState::query(const FactPattern& pattern) const {
   std::vector<const Fact*> found;
-  auto arity = static_cast<std::uint32_t>(pattern.size());
+  auto arity = static_cast<std::uint32_t>(pattern.arity());
   if (arity == 0 || arity > kMaxArity) return found;
   std::vector<SymbolId> ids(arity, kNoSymbol);
-  // Positions of the same variable must hold the same symbol: first[i] is the first position
-  // of the variable at i (or i itself).
-  std::vector<std::uint32_t> first(arity);
   for (std::uint32_t i = 0; i < arity; ++i) {
-    first[i] = i;
-    const std::string& symbol = pattern[i];
-    if (symbol == "_") continue;
-    if (isVariable(symbol)) {
-      for (std::uint32_t j = 0; j < i; ++j)
-        if (pattern[j] == symbol) {
-          first[i] = j;
-          break;
-        }
-      continue;
-    }
-    ids[i] = symbols_->find(symbol);
+    const FactPattern::Term& term = pattern.terms()[i];
+    if (term.variable != FactPattern::Term::kConstant) continue;
+    ids[i] = symbols_->find(term.symbol);
     if (ids[i] == kNoSymbol) return found;
   }
   forEachCandidate(ids.data(), arity, [&](SlotId slot) {
     const SymbolId* tuple = slots_[slot].data;
     for (std::uint32_t i = 0; i < arity; ++i)
-      if (tuple[i] != tuple[first[i]]) return true;
-    found.push_back(&factOf(slot));
+      if (tuple[i] != tuple[pattern.firstPlaceOf(i)]) return true;
+    const Fact& fact = factOf(slot);
+    if (!pattern.hasExtras() || pattern.matches(fact)) found.push_back(&fact);
     return true;
   });
   return found;
+}
+
+bool RelationalState::matches(const FactPattern& pattern) const {
+  if (!pattern.hasVariables()) {
+    const Fact* fact = find(pattern.fact().symbols);
+    return fact && (!pattern.hasExtras() || pattern.matches(*fact));
+  }
+  return !query(pattern).empty();
 }
 
 std::vector<Fact> RelationalState::sortedFacts() const {

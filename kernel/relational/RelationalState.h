@@ -22,6 +22,7 @@
 #include "relational/BucketIndex.h"
 #include "relational/ChangedFact.h"
 #include "relational/Fact.h"
+#include "relational/FactPattern.h"
 #include "relational/HugePageAllocator.h"
 #include "relational/StableArray.h"
 #include "relational/SymbolTable.h"
@@ -82,10 +83,13 @@ class RelationalState {
   bool contains(const std::vector<std::string>& tuple) const;
   /// The fact with this tuple or nullptr. Valid until that fact is removed.
   const Fact* find(const std::vector<std::string>& tuple) const;
-  /// Facts matching a pattern of the same length: symbols starting with '?' are variables (the
-  /// same variable matches the same symbol), "_" matches anything. Walks the smallest index
-  /// bucket of a bound position, never the whole state.
+  /// The facts that match `pattern` (docs/facts-and-rules.md, "Patterns"). Walks the smallest
+  /// index bucket of a constant place, never the whole state.
+  std::vector<const Fact*> query(const FactPattern& pattern) const;
+  /// query() of a tuple pattern (`?X` variables, `_` any symbol).
   std::vector<const Fact*> query(const std::vector<std::string>& pattern) const;
+  /// Whether some fact matches: a hash lookup when the pattern has no variable and no `_`.
+  bool matches(const FactPattern& pattern) const;
   /// All facts, sorted by their text (for --final-state).
   std::vector<Fact> sortedFacts() const;
   std::size_t size() const { return tuples_.size(); }

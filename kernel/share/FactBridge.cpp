@@ -104,7 +104,7 @@ void FactBridge::createEntities() {
 }
 
 void FactBridge::localAdd(const Fact& fact) {
-  if (writer_ <= 0 || !publish_.matches(fact.symbols)) return;
+  if (writer_ <= 0 || !publish_.matches(fact)) return;
   std::string tuple = fact.tupleString();
   if (held_.count(tuple)) return;  // another kernel's fact: never echoed back
   std::string text = toString(fact);
@@ -180,7 +180,7 @@ void FactBridge::arrived(const FactSample& sample, const dds_sample_info_t& info
     warn_("share: a fact from '" + origin + "' does not parse: " + e.message());
     return;
   }
-  if (!subscribe_.matches(fact.symbols)) return;
+  if (!subscribe_.matches(fact)) return;
   instances_[info.instance_handle] = {origin, tuple};
   auto& holders = held_[tuple].byOrigin;
   holders.erase(std::remove_if(holders.begin(), holders.end(),

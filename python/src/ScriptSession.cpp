@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "relact/State.h"
 #include "relational/FactParser.h"
 
 namespace relact::internal {
@@ -19,20 +20,6 @@ KernelOptions kernelOptions(const SessionOptions& options) {
   k.outputDir = options.outputDir;
   k.logStream = options.quiet ? nullptr : stderr;
   return k;
-}
-
-/// True for the first symbol of a state fact: conv, moveerr, ... or s<N> for a user state.
-bool isStateName(const std::string& symbol) {
-  static const char* names[] = {"configure", "running", "conv", "abort",
-                                "error",     "fileerr", "moveerr"};
-  for (const char* name : names)
-    if (symbol == name) return true;
-  if (symbol.size() < 2 || symbol[0] != 's') return false;
-  std::size_t i = symbol[1] == '-' ? 2 : 1;
-  if (i >= symbol.size()) return false;
-  for (; i < symbol.size(); ++i)
-    if (symbol[i] < '0' || symbol[i] > '9') return false;
-  return true;
 }
 
 std::string tupleOf(std::vector<std::string> symbols) {
@@ -110,7 +97,7 @@ void ScriptSession::onFact(const FactEvent& event) {
     return;  // the kernel prints facts that parse back (docs/facts-and-rules.md); nothing to count
              // otherwise
   }
-  if (fact.symbols.size() < 2 || !isStateName(fact.symbols.front())) return;
+  if (fact.symbols.size() < 2 || !relact::isStateName(fact.symbols.front())) return;
   const std::string key = tupleOf({fact.symbols.begin() + 1, fact.symbols.end()});
   ++stateChanges_[key];
   const std::string tuple = fact.tupleString();
@@ -268,7 +255,7 @@ void ScriptSession::noteSeen(const std::string& fact) {
   } catch (const std::exception&) {
     return;  // a pattern that held in realtime and is gone again: nothing was seen
   }
-  if (parsed.symbols.size() < 2 || !isStateName(parsed.symbols.front())) return;
+  if (parsed.symbols.size() < 2 || !relact::isStateName(parsed.symbols.front())) return;
   const std::string key = tupleOf({parsed.symbols.begin() + 1, parsed.symbols.end()});
   std::lock_guard<std::mutex> lock(mutex_);
   seenChanges_[key] = changesOf(key);

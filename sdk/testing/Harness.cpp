@@ -156,8 +156,8 @@ std::string Harness::startError(const std::string& fact, double seconds) {
   bool failed = false;
   do {
     impl_->kernel->tick();
-    for (const char* state : {"error", "fileerr", "moveerr"}) {
-      const auto found = impl_->kernel->query("(" + std::string(state) + arguments + ")");
+    for (int state : {relact::ERROR, relact::FILEERR, relact::MOVEERR}) {
+      const auto found = impl_->kernel->query("(" + relact::stateName(state) + arguments + ")");
       if (found.empty()) continue;
       failed = true;
       message = parseFact(found.front(), "state fact").params.stringOr("msg", "");

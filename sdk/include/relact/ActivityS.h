@@ -34,8 +34,7 @@ struct ActivityS : Activity {
   }
   /// "abort KOMO" for state 2 of the activity (KOMO); "s243 KOMO" for a user state.
   std::string getStateString(int num) const {
-    const char* name = stateNameOrNull(num);
-    std::string out = name ? name : "s" + std::to_string(num);
+    std::string out = stateName(num);
     for (const auto& s : symbols) out += " " + s;
     return out;
   }
