@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 TEST_CASE("SDK headers include only the standard library and Eigen") {
   const std::set<std::string> standard = {
       "algorithm", "atomic", "chrono", "cmath", "condition_variable", "cstddef", "cstdint", "exception",
-      "functional", "initializer_list", "map", "memory", "mutex", "optional", "sstream", "stdexcept",
+      "functional", "initializer_list", "limits", "map", "memory", "mutex", "optional", "sstream", "stdexcept",
       "set", "string", "string_view", "thread", "type_traits", "utility", "variant", "vector"};
   std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
   int headers = 0;

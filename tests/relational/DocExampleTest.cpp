@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "relational/FactParser.h"
+#include "relational/FactPattern.h"
 #include "relational/ForwardChainer.h"
 #include "relational/RuleParser.h"
 
@@ -77,4 +78,34 @@ TEST_CASE("the example scenario of docs/facts-and-rules.md runs as documented") 
   while (std::getline(expected, line))
     if (!line.empty()) documented.push_back(line);
   CHECK(finalState == documented);
+}
+
+TEST_CASE("the pattern table of docs/facts-and-rules.md holds for the pattern and the store") {
+  std::string doc = std::string(RELACT_SOURCE_DIR) + "/docs/facts-and-rules.md";
+  std::istringstream table(fencedBlock(doc, "text patterns-example"));
+  std::string line;
+  std::getline(table, line);  // the header
+  int rows = 0;
+  while (std::getline(table, line)) {
+    // Columns are separated by two spaces or more; facts have single spaces only.
+    std::vector<std::string> columns;
+    for (std::size_t at = 0; at < line.size();) {
+      std::size_t gap = line.find("  ", at);
+      columns.push_back(line.substr(at, gap - at));
+      if (gap == std::string::npos) break;
+      at = line.find_first_not_of(' ', gap);
+    }
+    INFO(line);
+    REQUIRE(columns.size() == 3);
+    REQUIRE((columns[2] == "yes" || columns[2] == "no"));
+    const bool expected = columns[2] == "yes";
+    const FactPattern pattern = FactPattern::parse(columns[0], doc);
+    const Fact fact = parseFact(columns[1], doc);
+    CHECK(pattern.matches(fact) == expected);
+    RelationalState state;
+    state.add(fact);
+    CHECK(state.query(pattern).size() == (expected ? 1u : 0u));
+    ++rows;
+  }
+  CHECK(rows >= 10);
 }
