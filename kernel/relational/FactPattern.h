@@ -37,7 +37,7 @@ class FactPattern {
 
   /// Whether `fact` matches: same arity, every constant equal, every variable standing for one
   /// symbol, and every parameter and the value the pattern gives equal to the fact's.
-  bool matches(const Fact& fact) const { return match(fact).has_value(); }
+  bool matches(const Fact& fact) const { return matchSymbols(fact.symbols) && matchExtras(fact); }
   /// The same for a change event; a constant predicate is compared before the fact is built.
   bool matches(const ChangedFact& fact) const;
   /// The same for a bare tuple (a fact without parameters or value).
