@@ -13,6 +13,7 @@
 #include "core/ScenarioWarnings.h"
 #include "core/WallClock.h"
 #include "relational/FactParser.h"
+#include "relational/FactPattern.h"
 #include "world/SimWorld.h"
 #include "world/WorldSpec.h"
 
@@ -162,11 +163,11 @@ void Kernel::addFact(const std::string& text) {
 }
 
 bool Kernel::isTrue(const std::string& text) const {
-  return state_.matches(parseFact(withParentheses(text), "isTrue").symbols);
+  return state_.matches(FactPattern::parse(withParentheses(text), "isTrue"));
 }
 
 std::vector<std::string> Kernel::query(const std::string& pattern) const {
-  return state_.query(parseFact(withParentheses(pattern), "query").symbols);
+  return state_.query(FactPattern::parse(withParentheses(pattern), "query"));
 }
 
 void Kernel::tick() {

@@ -25,6 +25,8 @@ const char* toString(RunOutcome outcome) {
 void RunMonitor::expect(std::optional<Fact> goal, std::vector<Fact> fail) {
   goal_ = std::move(goal);
   fail_ = std::move(fail);
+  goalPattern_ = goal_ ? FactPattern(*goal_) : FactPattern();
+  failPatterns_.assign(fail_.begin(), fail_.end());
   goalSeen_ = false;
   failSeen_.assign(fail_.size(), false);
   firstFail_.clear();
@@ -35,12 +37,12 @@ void RunMonitor::addSightingListener(std::function<void(const Sighting&)> listen
 }
 
 void RunMonitor::observe(const ChangedFact& fact) {
-  if (goal_ && !goalSeen_ && matches(fact, *goal_)) {
+  if (goal_ && !goalSeen_ && goalPattern_.matches(fact)) {
     goalSeen_ = true;
     report(true, *goal_, fact);
   }
   for (std::size_t i = 0; i < fail_.size(); ++i) {
-    if (failSeen_[i] || !matches(fact, fail_[i])) continue;
+    if (failSeen_[i] || !failPatterns_[i].matches(fact)) continue;
     failSeen_[i] = true;
     if (firstFail_.empty()) firstFail_ = fact.text();
     report(false, fail_[i], fact);
@@ -54,16 +56,7 @@ void RunMonitor::report(bool goal, const Fact& pattern, const ChangedFact& fact)
 }
 
 bool RunMonitor::matches(const ChangedFact& fact, const Fact& pattern) {
-  if (pattern.symbols.empty()) return false;
-  const std::string& head = pattern.symbols.front();
-  if (head != "_" && head[0] != '?' && head != fact.predicate()) return false;
-  const Fact& f = fact.get();
-  if (pattern.symbols.size() != f.symbols.size()) return false;
-  for (std::size_t i = 0; i < pattern.symbols.size(); ++i) {
-    const std::string& p = pattern.symbols[i];
-    if (p != "_" && p[0] != '?' && p != f.symbols[i]) return false;
-  }
-  return true;
+  return FactPattern(pattern).matches(fact);
 }
 
 std::optional<RunResult> RunMonitor::verdict(const RunProgress& progress, double timeout) {

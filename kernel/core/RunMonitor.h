@@ -10,6 +10,7 @@
 
 #include "relational/ChangedFact.h"
 #include "relational/Fact.h"
+#include "relational/FactPattern.h"
 
 namespace relact::internal {
 
@@ -58,8 +59,8 @@ class RunMonitor {
 
   /// Looks at a fact just added to the state (on the kernel thread).
   void observe(const ChangedFact& fact);
-  /// Whether `fact` matches `pattern` as goal and fail facts are matched: same arity, each
-  /// symbol equal, '_' or a variable '?X'.
+  /// Whether `fact` matches `pattern` as goal and fail facts are matched: by the one fact
+  /// pattern rule (relational/FactPattern.h), as isTrue, queries and the shell match.
   static bool matches(const ChangedFact& fact, const Fact& pattern);
 
   /// Makes the run end at the next tick boundary (RunOutcome::Stopped). Safe from any thread.
@@ -73,6 +74,8 @@ class RunMonitor {
 
   std::optional<Fact> goal_;
   std::vector<Fact> fail_;
+  FactPattern goalPattern_;               ///< goal_, compiled once
+  std::vector<FactPattern> failPatterns_;  ///< fail_, compiled once
   StopPolicy policy_;
   std::vector<std::function<void(const Sighting&)>> listeners_;
   bool goalSeen_ = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "relational/FactPattern.h"
 #include "world/SimWorld.h"
 
 namespace relact::internal {
@@ -30,7 +31,7 @@ void ScriptedEvents::fireDue(double time) {
 bool ScriptedEvents::due(std::size_t index, double time) {
   const ScriptedEvent& e = events_[index];
   double& armedAt = armedAt_[index];
-  if (e.when && armedAt < 0 && state_.matches(e.when->symbols)) armedAt = time;
+  if (e.when && armedAt < 0 && state_.matches(FactPattern(*e.when))) armedAt = time;
   double dueAt = e.at ? *e.at : (armedAt >= 0 ? armedAt + e.after : -1);
   return dueAt >= 0 && time + 1e-9 >= dueAt;
 }

@@ -35,7 +35,7 @@ RunProgress at(double time, bool idle = false) {
 
 }  // namespace
 
-TEST_CASE("goal and fail patterns: '_' and ?X match any symbol; arity and constants must agree") {
+TEST_CASE("goal and fail patterns: '_' matches any symbol, ?X binds; arity and constants agree") {
   const Fact pattern = fact("(on ?X _)");
   CHECK(RunMonitor::matches(fact("(on a b)"), pattern));
   CHECK(RunMonitor::matches(fact("(on a b){ weight=2 }"), pattern));  // parameters do not count
@@ -44,6 +44,9 @@ TEST_CASE("goal and fail patterns: '_' and ?X match any symbol; arity and consta
   CHECK_FALSE(RunMonitor::matches(fact("(under a b)"), pattern));
   CHECK(RunMonitor::matches(fact("(under a b)"), fact("(_ a b)")));
   CHECK_FALSE(RunMonitor::matches(fact("(on a c)"), fact("(on a b)")));
+  // A repeated variable stands for one symbol, as isTrue and queries have it.
+  CHECK_FALSE(RunMonitor::matches(fact("(on a b)"), fact("(on ?X ?X)")));
+  CHECK(RunMonitor::matches(fact("(on a a)"), fact("(on ?X ?X)")));
 }
 
 TEST_CASE("the goal ends the run with the pattern as the reason; a fail fact with the fact") {
