@@ -16,8 +16,7 @@ add_library(relact_kernel STATIC
   ScenarioWarnings.cpp
   ShareSection.cpp
   SharedState.cpp
-  StepWatchdog.cpp
-  YamlReader.cpp)
+  StepWatchdog.cpp)
 add_library(relact::kernel ALIAS relact_kernel)
 target_include_directories(relact_kernel PUBLIC ${PROJECT_SOURCE_DIR}/kernel)
 target_link_libraries(relact_kernel PUBLIC

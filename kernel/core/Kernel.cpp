@@ -94,9 +94,8 @@ void Kernel::warnAboutLikelyMistakes(const std::vector<std::string>& pluginFolde
 
 void Kernel::load(const Scenario& scenario) {
   scenario_ = scenario;
-  if (scenario_.world && !scenario_.world.IsNull()) {
-    std::unique_ptr<SimWorld> sim =
-        SimWorld::create(parseWorldSpec(scenario_.world, scenario_.file));
+  if (scenario_.world) {
+    std::unique_ptr<SimWorld> sim = SimWorld::create(*scenario_.world);
     for (const std::string& w : sim->warnings()) logger_.warning("world", w);
     simulation_ = sim.get();
     world_ = std::move(sim);

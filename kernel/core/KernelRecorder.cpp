@@ -140,7 +140,7 @@ struct KernelRecorder::Impl {
     s.objects = world->objects();
     Robot* robot = world->robot();
     if (!robot) return s;
-    WorldSpec spec = parseWorldSpec(scenario.world, scenario.file);
+    const WorldSpec& spec = *scenario.world;
     const KinematicModel& model = robot->model();
     s.urdfPath = spec.robot->urdfPath;
     s.urdfText = readWholeFile(s.urdfPath);

@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "core/ShareSection.h"
-#include "core/YamlReader.h"
 #include "relational/FactParser.h"
 #include "relational/RuleParser.h"
 
@@ -14,33 +13,30 @@ namespace {
 
 class ScenarioReader {
  public:
-  explicit ScenarioReader(const std::string& file) : yaml_(file) {}
+  explicit ScenarioReader(const std::string& file) : file_(file) {}
 
   Scenario read() {
     Scenario s;
-    s.file = yaml_.file();
+    s.file = file_;
     s.dir = fs::absolute(fs::path(s.file)).parent_path().string();
-    YAML::Node root = yaml_.loadFile();
-    if (root.IsNull()) yaml_.fail(root, "the scenario is empty");
-    yaml_.checkKeys(root, "the scenario",
-                    {"name", "world", "kernel", "plugins", "facts", "rules_files", "rules",
-                     "events", "goal", "fail", "planning", "share"});
-    if (root["name"]) s.name = yaml_.string(root["name"], "name");
-    if (root["world"]) s.world = root["world"];
-    if (root["kernel"]) s.kernel = readKernel(root["kernel"]);
-    if (root["plugins"]) s.pluginPaths = readPlugins(root["plugins"], s.dir);
-    if (root["plugins"] && root["plugins"]["isolate"])
-      s.isolate = yaml_.strings(root["plugins"]["isolate"], "plugins.isolate");
-    if (root["facts"]) s.facts = readFacts(root["facts"], "facts");
-    if (root["rules_files"])
-      for (const std::string& f : yaml_.strings(root["rules_files"], "rules_files"))
+    const ConfigNode root = ConfigNode::load(file_, "the scenario");
+    if (root.isNull()) root.fail("the scenario is empty");
+    root.checkKeys({"name", "world", "kernel", "plugins", "facts", "rules_files", "rules",
+                    "events", "goal", "fail", "planning", "share"});
+    if (root.has("name")) s.name = root["name"].string();
+    if (root.has("world") && !root["world"].isNull()) s.world = parseWorldSpec(root["world"]);
+    if (root.has("kernel")) s.kernel = readKernel(root["kernel"]);
+    if (root.has("plugins")) readPlugins(root["plugins"], s);
+    if (root.has("facts")) s.facts = readFacts(root["facts"]);
+    if (root.has("rules_files"))
+      for (const std::string& f : root["rules_files"].strings())
         s.rules.append(loadRuleFile(resolve(s.dir, f)));
-    if (root["rules"]) s.rules.append(parseRulesYaml(root["rules"], yaml_.file()));
-    if (root["events"]) s.events = readEvents(root["events"]);
-    if (root["goal"]) s.goal = fact(root["goal"], "goal");
-    if (root["fail"]) s.fail = readFacts(root["fail"], "fail");
-    if (root["planning"]) s.planningActions = readPlanning(root["planning"]);
-    if (root["share"]) s.share = readShareSection(yaml_, root["share"], s.name);
+    if (root.has("rules")) s.rules.append(parseRulesYaml(root["rules"]));
+    if (root.has("events")) s.events = readEvents(root["events"]);
+    if (root.has("goal")) s.goal = fact(root["goal"]);
+    if (root.has("fail")) s.fail = readFacts(root["fail"]);
+    if (root.has("planning")) s.planningActions = readPlanning(root["planning"]);
+    if (root.has("share")) s.share = readShareSection(root["share"], s.name);
     return s;
   }
 
@@ -50,119 +46,102 @@ class ScenarioReader {
     return p.is_absolute() ? p.string() : (fs::path(dir) / p).lexically_normal().string();
   }
 
-  std::map<std::string, std::string> readPlanning(const YAML::Node& node) {
-    yaml_.checkKeys(node, "planning", {"actions"});
+  std::map<std::string, std::string> readPlanning(const ConfigNode& node) {
+    node.checkKeys({"actions"});
     std::map<std::string, std::string> actions;
-    if (!node["actions"]) return actions;
-    yaml_.expectMap(node["actions"], "planning.actions");
-    for (const auto& entry : node["actions"]) {
-      std::string action = yaml_.string(entry.first, "planning.actions key");
-      std::string what = "planning.actions." + action;
-      fact(entry.second, what);  // a template must read as a fact ($1 is a symbol)
-      actions[action] = yaml_.string(entry.second, what);
+    if (!node.has("actions")) return actions;
+    for (const auto& [action, entry] : node["actions"].entries()) {
+      fact(entry);  // a template must read as a fact ($1 is a symbol)
+      actions[action] = entry.string();
     }
     return actions;
   }
 
-  KernelSettings readKernel(const YAML::Node& node) {
-    yaml_.checkKeys(node, "kernel", {"rate_hz", "clock", "timeout", "max_chain_iterations", "worker_wait",
-                                     "step_budget", "step_timeout", "worker_memory_mb"});
+  KernelSettings readKernel(const ConfigNode& node) {
+    node.checkKeys({"rate_hz", "clock", "timeout", "max_chain_iterations", "worker_wait",
+                    "step_budget", "step_timeout", "worker_memory_mb"});
     KernelSettings k;
-    if (node["rate_hz"]) {
-      k.rateHz = yaml_.number(node["rate_hz"], "kernel.rate_hz");
-      if (!(k.rateHz > 0 && k.rateHz <= 100000)) yaml_.fail(node["rate_hz"], "kernel.rate_hz must be in (0, 100000]");
+    if (const ConfigNode rate = node["rate_hz"]) {
+      k.rateHz = rate.number();
+      if (!(k.rateHz > 0 && k.rateHz <= 100000)) rate.mustBe("in (0, 100000]");
     }
-    if (node["clock"]) {
-      std::string c = yaml_.string(node["clock"], "kernel.clock");
-      if (c == "lockstep") k.clock = ClockMode::Lockstep;
-      else if (c == "realtime") k.clock = ClockMode::Realtime;
-      else yaml_.fail(node["clock"], "kernel.clock must be 'lockstep' or 'realtime', not '" + c + "'");
-    }
-    if (node["timeout"]) k.timeout = yaml_.number(node["timeout"], "kernel.timeout");
-    if (node["max_chain_iterations"]) {
-      const double n = yaml_.number(node["max_chain_iterations"], "kernel.max_chain_iterations");
-      // Checked before the conversion: a double outside int's range does not convert.
-      if (!(n >= 1 && n <= 1e9) || n != static_cast<int>(n))
-        yaml_.fail(node["max_chain_iterations"],
-                   "kernel.max_chain_iterations must be an integer in [1, 1000000000]");
-      k.maxChainIterations = static_cast<int>(n);
-    }
-    if (node["worker_wait"]) k.workerWait = yaml_.number(node["worker_wait"], "kernel.worker_wait");
-    if (node["step_budget"]) k.stepBudget = yaml_.number(node["step_budget"], "kernel.step_budget");
-    if (node["step_timeout"]) {
-      k.stepTimeout = yaml_.number(node["step_timeout"], "kernel.step_timeout");
-      if (!(k.stepTimeout > 0)) yaml_.fail(node["step_timeout"], "kernel.step_timeout must be > 0 (wall seconds)");
-    }
-    if (node["worker_memory_mb"])
-      k.workerMemoryMb = yaml_.number(node["worker_memory_mb"], "kernel.worker_memory_mb");
+    if (node.has("clock"))
+      k.clock = node["clock"].choice({"lockstep", "realtime"}) == "realtime" ? ClockMode::Realtime
+                                                                             : ClockMode::Lockstep;
+    if (node.has("timeout")) k.timeout = node["timeout"].number();
+    if (node.has("max_chain_iterations"))
+      k.maxChainIterations = node["max_chain_iterations"].integer(1, 1000000000);
+    if (node.has("worker_wait")) k.workerWait = node["worker_wait"].number();
+    if (node.has("step_budget")) k.stepBudget = node["step_budget"].number();
+    if (node.has("step_timeout")) k.stepTimeout = node["step_timeout"].positive();
+    if (node.has("worker_memory_mb")) k.workerMemoryMb = node["worker_memory_mb"].number();
     return k;
   }
 
-  std::vector<std::string> readPlugins(const YAML::Node& node, const std::string& dir) {
-    yaml_.checkKeys(node, "plugins", {"path", "isolate"});
-    std::vector<std::string> out;
-    if (node["path"])
-      for (const std::string& p : yaml_.strings(node["path"], "plugins.path"))
-        out.push_back(resolve(dir, p));
-    return out;
+  void readPlugins(const ConfigNode& node, Scenario& s) {
+    node.checkKeys({"path", "isolate"});
+    if (node.has("path"))
+      for (const std::string& p : node["path"].strings()) s.pluginPaths.push_back(resolve(s.dir, p));
+    if (node.has("isolate")) s.isolate = node["isolate"].strings();
   }
 
-  Fact fact(const YAML::Node& node, const std::string& what) {
-    std::string text = yaml_.string(node, what);
+  /// A fact from a scalar; a malformed one is reported at the column where the problem is.
+  Fact fact(const ConfigNode& node) {
+    const std::string text = node.string();
     try {
-      return parseFact(text, yaml_.file());
+      return parseFact(text, file_);
     } catch (const InputError& e) {
-      yaml_.fail(node, what + ": " + e.message());
+      // A quoted scalar's text starts one column after its opening quote.
+      const int column = node.column() + (node.quoted() ? 1 : 0) + e.column() - 1;
+      throw InputError(node.file(), node.line(), column, node.name() + ": " + e.message(),
+                       node.path());
     }
   }
 
-  std::vector<Fact> readFacts(const YAML::Node& node, const std::string& what) {
+  std::vector<Fact> readFacts(const ConfigNode& node) {
+    if (node.isScalar()) return {fact(node)};
     std::vector<Fact> out;
-    if (node.IsScalar()) return {fact(node, what)};
-    yaml_.expectSequence(node, what);
-    for (const auto& item : node) out.push_back(fact(item, "an entry of " + what));
+    for (const ConfigNode& item : node.items()) out.push_back(fact(item));
     return out;
   }
 
-  std::vector<ScriptedEvent> readEvents(const YAML::Node& node) {
-    yaml_.expectSequence(node, "events");
+  std::vector<ScriptedEvent> readEvents(const ConfigNode& node) {
     std::vector<ScriptedEvent> out;
-    for (const auto& item : node) out.push_back(readEvent(item));
+    for (const ConfigNode& item : node.items()) out.push_back(readEvent(item));
     return out;
   }
 
-  ScriptedEvent readEvent(const YAML::Node& node) {
-    yaml_.checkKeys(node, "an event", {"at", "when", "after", "move", "to", "add", "remove"});
+  ScriptedEvent readEvent(const ConfigNode& node) {
+    node.checkKeys({"at", "when", "after", "move", "to", "add", "remove"});
     ScriptedEvent e;
-    e.line = node.Mark().line + 1;
-    if (node["at"]) e.at = yaml_.number(node["at"], "event.at");
-    if (node["when"]) e.when = fact(node["when"], "event.when");
-    if (node["after"]) e.after = yaml_.number(node["after"], "event.after");
+    e.line = node.line();
+    if (node.has("at")) e.at = node["at"].number();
+    if (node.has("when")) e.when = fact(node["when"]);
+    if (node.has("after")) e.after = node["after"].number();
     if (e.at.has_value() == e.when.has_value())
-      yaml_.fail(node, "an event needs exactly one of 'at' or 'when'");
+      node.fail(node.name() + " needs exactly one of 'at' or 'when'");
     int actions = 0;
-    if (node["move"]) {
-      e.moveObject = yaml_.string(node["move"], "event.move");
-      if (!node["to"]) yaml_.fail(node, "event.move needs 'to: [x, y, z]'");
-      std::vector<double> to = yaml_.numbers(node["to"], "event.to");
-      if (to.size() != 3) yaml_.fail(node["to"], "event.to must have 3 numbers");
+    if (node.has("move")) {
+      e.moveObject = node["move"].string();
+      node.require("to", "[x, y, z], where 'move' puts the object");
+      const std::vector<double> to = node["to"].numbers(3);
       e.to = Eigen::Vector3d(to[0], to[1], to[2]);
       ++actions;
     }
-    if (node["add"]) {
-      e.fact = fact(node["add"], "event.add");
+    if (node.has("add")) {
+      e.fact = fact(node["add"]);
       ++actions;
     }
-    if (node["remove"]) {
-      e.fact = fact(node["remove"], "event.remove");
+    if (node.has("remove")) {
+      e.fact = fact(node["remove"]);
       e.fact->negated = true;
       ++actions;
     }
-    if (actions != 1) yaml_.fail(node, "an event needs exactly one of 'move', 'add' or 'remove'");
+    if (actions != 1) node.fail(node.name() + " needs exactly one of 'move', 'add' or 'remove'");
     return e;
   }
 
-  YamlReader yaml_;
+  std::string file_;
 };
 
 }  // namespace

@@ -1,7 +1,6 @@
 #pragma once
-// A scenario file (SPEC §8), validated: unknown keys and wrong types are InputErrors.
-#include <yaml-cpp/yaml.h>
-
+// A scenario file (docs/scenario.md), validated whole, its world included: unknown keys and
+// wrong types are InputErrors, so `relact check` and `relact run` refuse the same files.
 #include <Eigen/Core>
 #include <map>
 #include <optional>
@@ -11,6 +10,7 @@
 #include "relational/Fact.h"
 #include "relational/RuleSet.h"
 #include "share/ShareSettings.h"
+#include "world/WorldSpec.h"
 
 namespace relact::internal {
 
@@ -50,7 +50,7 @@ struct Scenario {
   std::string file;  ///< as given
   std::string dir;   ///< folder of the file; relative paths start here
   std::string name;
-  YAML::Node world;  ///< null when the scenario has no world
+  std::optional<WorldSpec> world;  ///< parsed; empty when the scenario has no world
   KernelSettings kernel;
   std::vector<std::string> pluginPaths;  ///< resolved
   std::vector<std::string> isolate;      ///< plugins.isolate: types that run in worker processes

@@ -13,82 +13,42 @@ namespace {
 
 // ---- YAML ---------------------------------------------------------------------------------
 
-[[noreturn]] void failAt(const YAML::Node& node, const std::string& file, const std::string& what) {
-  YAML::Mark mark = node.Mark();
-  throw InputError(file, mark.line + 1, mark.column + 1, what);
-}
-
-std::string scalarOf(const YAML::Node& node, const std::string& file, const std::string& what) {
-  if (!node.IsScalar()) failAt(node, file, what + " must be a string");
-  return node.Scalar();
-}
-
-/// A fact from a YAML scalar; a parse error points into the file at the fact's column.
-Fact factOf(const YAML::Node& node, const std::string& file, const std::string& what) {
-  std::string text = scalarOf(node, file, what);
+/// A fact from a scalar; a parse error points into the file at the fact's column.
+Fact factOf(const ConfigNode& node) {
+  const std::string text = node.string();
   try {
-    return parseFact(text, file);
+    return parseFact(text, node.file());
   } catch (const InputError& e) {
-    YAML::Mark mark = node.Mark();
-    int quote = node.Tag() == "!" ? 1 : 0;  // a quoted scalar starts one column before its text
-    throw InputError(file, mark.line + 1, mark.column + quote + e.column(),
-                     what + ": " + e.message());
+    const int quote = node.quoted() ? 1 : 0;  // a quoted scalar starts one column before its text
+    throw InputError(node.file(), node.line(), node.column() + quote + e.column() - 1,
+                     node.name() + ": " + e.message(), node.path());
   }
 }
 
-std::vector<Fact> factsOf(const YAML::Node& node, const std::string& file,
-                          const std::string& what) {
+std::vector<Fact> factsOf(const ConfigNode& node) {
   std::vector<Fact> facts;
-  if (node.IsScalar()) {
-    facts.push_back(factOf(node, file, what));
-  } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i)
-      facts.push_back(factOf(node[i], file, what + "[" + std::to_string(i) + "]"));
-  } else if (!node.IsNull()) {
-    failAt(node, file, what + " must be a list of facts");
+  if (node.isScalar()) {
+    facts.push_back(factOf(node));
+  } else if (node.isList()) {
+    for (const ConfigNode& item : node.items()) facts.push_back(factOf(item));
+  } else if (!node.isNull()) {
+    node.mustBe("a fact or a list of facts");
   }
   return facts;
 }
 
-Rule ruleOf(const YAML::Node& node, std::size_t index, const std::string& file) {
-  std::string where = "rules[" + std::to_string(index) + "]";
-  if (!node.IsMap())
-    failAt(node, file, where + " must be a map with keys name, vars, if, then, max_fires");
+Rule ruleOf(const ConfigNode& node) {
+  node.checkKeys({"name", "vars", "if", "then", "max_fires"});
+  node.require("then", "its effects");
   Rule rule;
-  rule.origin = file + ":" + std::to_string(node.Mark().line + 1);
-  bool haveThen = false;
-  for (const auto& entry : node) {
-    std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
-    const YAML::Node& value = entry.second;
-    if (key == "name") {
-      rule.name = scalarOf(value, file, where + ".name");
-    } else if (key == "vars") {
-      if (value.IsScalar()) {
-        rule.vars.push_back(value.Scalar());
-      } else if (value.IsSequence()) {
-        for (std::size_t i = 0; i < value.size(); ++i)
-          rule.vars.push_back(scalarOf(value[i], file, where + ".vars[" + std::to_string(i) + "]"));
-      } else {
-        failAt(value, file, where + ".vars must be a list of variable names");
-      }
-    } else if (key == "if") {
-      rule.conditions = factsOf(value, file, where + ".if");
-    } else if (key == "then") {
-      rule.effects = factsOf(value, file, where + ".then");
-      haveThen = true;
-    } else if (key == "max_fires") {
-      int count = 0;
-      if (!value.IsScalar() || !YAML::convert<int>::decode(value, count))
-        failAt(value, file, where + ".max_fires must be an integer");
-      rule.maxFires = count;
-    } else {
-      failAt(entry.first, file,
-             where + ": unknown key '" + key + "' (known: name, vars, if, then, max_fires)");
-    }
-  }
-  if (!haveThen) failAt(node, file, where + ": a rule needs 'then' (its effects)");
-  if (rule.name.empty()) rule.name = where;
-  if (std::string problem = checkRule(rule); !problem.empty()) failAt(node, file, problem);
+  rule.origin = node.file() + ":" + std::to_string(node.line());
+  if (node.has("name")) rule.name = node["name"].string();
+  if (node.has("vars")) rule.vars = node["vars"].strings();
+  if (node.has("if")) rule.conditions = factsOf(node["if"]);
+  rule.effects = factsOf(node["then"]);
+  if (node.has("max_fires")) rule.maxFires = node["max_fires"].integer();
+  if (rule.name.empty()) rule.name = node.path();
+  if (std::string problem = checkRule(rule); !problem.empty()) node.fail(problem);
   return rule;
 }
 
@@ -196,18 +156,20 @@ class RuleTextReader {
 
 }  // namespace
 
-RuleSet parseRulesYaml(const YAML::Node& rulesNode, const std::string& file) {
+RuleSet parseRulesYaml(const ConfigNode& rulesNode) {
   RuleSet rules;
-  if (!rulesNode || rulesNode.IsNull()) return rules;
-  if (!rulesNode.IsSequence()) failAt(rulesNode, file, "rules must be a list of rules");
-  for (std::size_t i = 0; i < rulesNode.size(); ++i) {
-    Rule rule = ruleOf(rulesNode[i], i, file);
+  if (!rulesNode || rulesNode.isNull()) return rules;
+  for (const ConfigNode& node : rulesNode.items()) {
+    Rule rule = ruleOf(node);
     if (rules.find(rule.name))
-      failAt(rulesNode[i], file,
-             "rules[" + std::to_string(i) + "]: rule name '" + rule.name + "' is used twice");
+      node.fail(node.name() + ": rule name '" + rule.name + "' is used twice");
     rules.add(std::move(rule));
   }
   return rules;
+}
+
+RuleSet parseRulesYaml(const YAML::Node& rulesNode, const std::string& file) {
+  return parseRulesYaml(ConfigNode::fromYaml(rulesNode, file, "rules"));
 }
 
 RuleSet parseRuleText(std::string_view text, const std::string& source) {

@@ -5,8 +5,6 @@
 #include <filesystem>
 #include <set>
 
-#include "common/InputError.h"
-
 namespace relact::internal {
 namespace {
 
@@ -15,96 +13,16 @@ constexpr double kDefaultDensity = 1000.0;  // kg/m^3, water: a plausible defaul
 // Beyond 10 km an object's inertia (mass times size squared) overflows to inf and Simbody
 // refuses the model; no scene a robot works in is that large.
 constexpr double kMaxExtent = 1e4;  // m
-const char* const kMaxExtentText = "must be at most 10000 m";
+const char* const kMaxExtentText = "at most 10000 m";
 
-class Parser {
- public:
-  explicit Parser(std::string file) : file_(std::move(file)) {}
+SourceLocation where(const ConfigNode& node) {
+  return {node.file(), node.line(), node.column()};
+}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    const YAML::Mark mark = node.Mark();
-    throw InputError(file_, mark.line >= 0 ? mark.line + 1 : 0,
-                     mark.column >= 0 ? mark.column + 1 : 0, message);
-  }
-
-  SourceLocation where(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    return {file_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
-  }
-
-  void requireMap(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsMap()) fail(node, what + " must be a mapping");
-  }
-
-  /// Every key of `node` must be in `allowed`: a typo must not silently fall back to a default.
-  void checkKeys(const YAML::Node& node, const std::string& what,
-                 const std::set<std::string>& allowed) const {
-    for (const auto& entry : node) {
-      // A list or map as a key (`{ [1, 2]: 3 }`) has no name: as<std::string> would throw.
-      if (!entry.first.IsScalar()) fail(entry.first, "a key in " + what + " must be a plain name");
-      const std::string key = entry.first.Scalar();
-      if (allowed.count(key)) continue;
-      std::string list;
-      for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
-      fail(entry.first,
-           "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a number");
-    double value = 0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + " must be a number, not '" + node.Scalar() + "'");
-    }
-    // .nan and .inf are YAML numbers; in a pose, size or gain they only poison the simulation.
-    if (!std::isfinite(value))
-      fail(node, what + " must be a finite number, not '" + node.Scalar() + "'");
-    return value;
-  }
-
-  double positive(const YAML::Node& node, const std::string& what) const {
-    const double value = number(node, what);
-    if (!(value > 0) || !std::isfinite(value))
-      fail(node, what + " must be positive, not " + node.Scalar());
-    return value;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + " must be true or false, not '" + node.Scalar() + "'");
-    }
-  }
-
-  std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar() || node.Scalar().empty()) fail(node, what + " must be a non-empty string");
-    return node.Scalar();
-  }
-
-  Eigen::VectorXd vector(const YAML::Node& node, const std::string& what, int size = -1) const {
-    if (!node.IsSequence()) fail(node, what + " must be a list of numbers");
-    if (size >= 0 && static_cast<int>(node.size()) != size)
-      fail(node, what + " must have " + std::to_string(size) + " numbers, not " +
-                     std::to_string(node.size()));
-    Eigen::VectorXd out(node.size());
-    for (std::size_t i = 0; i < node.size(); ++i) out[i] = number(node[i], what);
-    return out;
-  }
-
-  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& what) const {
-    return vector(node, what, 3);
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
+Eigen::Vector3d vector3(const ConfigNode& node) {
+  const std::vector<double> v = node.numbers(3);
+  return {v[0], v[1], v[2]};
+}
 
 Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
   // URDF convention: fixed axes x, y, z, i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -114,10 +32,10 @@ Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-Eigen::Isometry3d parsePose(const Parser& p, const YAML::Node& node, const std::string& what) {
+Eigen::Isometry3d parsePose(const ConfigNode& node) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  if (node["pos"]) pose.translation() = p.vector3(node["pos"], what + ".pos");
-  if (node["rpy"]) pose.linear() = rotationFromRpy(p.vector3(node["rpy"], what + ".rpy"));
+  if (node.has("pos")) pose.translation() = vector3(node["pos"]);
+  if (node.has("rpy")) pose.linear() = rotationFromRpy(vector3(node["rpy"]));
   return pose;
 }
 
@@ -127,151 +45,124 @@ std::string resolvePath(const std::string& path, const std::string& scenarioFile
   return (fs::path(scenarioFile).parent_path() / path).lexically_normal().string();
 }
 
-FrameAlias parseFrame(const Parser& p, const std::string& name, const YAML::Node& node) {
-  const std::string what = "frame '" + name + "'";
-  p.requireMap(node, what);
-  p.checkKeys(node, what, {"link", "pos", "rpy"});
+FrameAlias parseFrame(const std::string& name, const ConfigNode& node) {
+  node.checkKeys({"link", "pos", "rpy"});
+  node.require("link", "the robot link the frame is attached to");
   FrameAlias frame;
   frame.name = name;
-  frame.where = p.where(node);
-  if (!node["link"]) p.fail(node, what + " needs a 'link'");
-  frame.link = p.text(node["link"], what + ".link");
-  if (node["pos"]) frame.pos = p.vector3(node["pos"], what + ".pos");
-  if (node["rpy"]) frame.rpy = p.vector3(node["rpy"], what + ".rpy");
+  frame.where = where(node);
+  frame.link = node["link"].nonEmptyString();
+  if (node.has("pos")) frame.pos = vector3(node["pos"]);
+  if (node.has("rpy")) frame.rpy = vector3(node["rpy"]);
   return frame;
 }
 
-DriverSpec parseDriver(const Parser& p, const YAML::Node& node) {
-  p.requireMap(node, "robot.driver");
-  p.checkKeys(node, "robot.driver", {"enabled", "kp", "kd", "gravity_compensation"});
+DriverSpec parseDriver(const ConfigNode& node) {
+  node.checkKeys({"enabled", "kp", "kd", "gravity_compensation"});
   DriverSpec driver;
-  if (node["enabled"]) driver.enabled = p.boolean(node["enabled"], "driver.enabled");
-  if (node["kp"]) driver.kp = p.number(node["kp"], "driver.kp");
-  if (node["kd"]) driver.kd = p.number(node["kd"], "driver.kd");
-  if (driver.kp < 0) p.fail(node["kp"], "driver.kp must not be negative");
-  if (driver.kd < 0) p.fail(node["kd"], "driver.kd must not be negative");
-  if (node["gravity_compensation"])
-    driver.gravityCompensation = p.boolean(node["gravity_compensation"], "gravity_compensation");
+  if (node.has("enabled")) driver.enabled = node["enabled"].boolean();
+  if (node.has("kp")) driver.kp = node["kp"].nonNegative();
+  if (node.has("kd")) driver.kd = node["kd"].nonNegative();
+  if (node.has("gravity_compensation"))
+    driver.gravityCompensation = node["gravity_compensation"].boolean();
   return driver;
 }
 
-RobotSpec parseRobot(const Parser& p, const YAML::Node& node) {
-  p.requireMap(node, "world.robot");
-  p.checkKeys(node, "world.robot", {"urdf", "q0", "base", "frames", "driver", "repair_inertia", "floating_base"});
+RobotSpec parseRobot(const ConfigNode& node) {
+  node.checkKeys({"urdf", "q0", "base", "frames", "driver", "repair_inertia", "floating_base"});
   RobotSpec robot;
-  robot.where = p.where(node);
+  robot.where = where(node);
   robot.q0Where = robot.where;
-  if (!node["urdf"]) p.fail(node, "world.robot needs a 'urdf' file");
-  robot.urdfPath = resolvePath(p.text(node["urdf"], "robot.urdf"), p.file());
-  if (node["q0"]) {
-    robot.q0 = p.vector(node["q0"], "robot.q0");
-    robot.q0Where = p.where(node["q0"]);
+  node.require("urdf", "the robot's URDF file");
+  robot.urdfPath = resolvePath(node["urdf"].nonEmptyString(), node.file());
+  if (node.has("q0")) {
+    const std::vector<double> q0 = node["q0"].numbers();
+    robot.q0 = Eigen::Map<const Eigen::VectorXd>(q0.data(), static_cast<Eigen::Index>(q0.size()));
+    robot.q0Where = where(node["q0"]);
   }
-  if (const YAML::Node base = node["base"]) {
-    p.requireMap(base, "robot.base");
-    p.checkKeys(base, "robot.base", {"pos", "rpy"});
-    robot.basePose = parsePose(p, base, "robot.base");
+  if (const ConfigNode base = node["base"]) {
+    base.checkKeys({"pos", "rpy"});
+    robot.basePose = parsePose(base);
   }
-  if (const YAML::Node frames = node["frames"]) {
-    p.requireMap(frames, "robot.frames");
-    for (const auto& entry : frames)
-      robot.frames.push_back(parseFrame(p, p.text(entry.first, "frame name"), entry.second));
-  }
-  if (node["driver"]) robot.driver = parseDriver(p, node["driver"]);
-  if (node["repair_inertia"])
-    robot.repairInertia = p.boolean(node["repair_inertia"], "robot.repair_inertia");
-  if (node["floating_base"])
-    robot.floatingBase = p.boolean(node["floating_base"], "robot.floating_base");
+  if (const ConfigNode frames = node["frames"])
+    for (const auto& [name, frame] : frames.entries()) robot.frames.push_back(parseFrame(name, frame));
+  if (node.has("driver")) robot.driver = parseDriver(node["driver"]);
+  if (node.has("repair_inertia")) robot.repairInertia = node["repair_inertia"].boolean();
+  if (node.has("floating_base")) robot.floatingBase = node["floating_base"].boolean();
   return robot;
 }
 
-relact::Shape parseShape(const Parser& p, const YAML::Node& node, const std::string& what) {
-  if (!node["shape"]) p.fail(node, what + " needs a 'shape' (box, sphere or cylinder)");
-  const std::string type = p.text(node["shape"], what + ".shape");
+/// A length of a shape: positive and at most kMaxExtent.
+double extent(const ConfigNode& node) {
+  const double value = node.positive();
+  if (value > kMaxExtent) node.mustBe(kMaxExtentText);
+  return value;
+}
+
+relact::Shape parseShape(const ConfigNode& node) {
+  node.require("shape", "box, sphere or cylinder");
+  const std::string type = node["shape"].choice({"box", "sphere", "cylinder"});
   relact::Shape shape;
   if (type == "box") {
-    p.checkKeys(node, what + " (box)", {"name", "shape", "size", "pos", "rpy", "fixed", "mass"});
-    if (!node["size"]) p.fail(node, what + ": a box needs 'size: [x, y, z]'");
+    node.checkKeys({"name", "shape", "size", "pos", "rpy", "fixed", "mass"});
+    node.require("size", "[x, y, z] in m");
     shape.type = ShapeType::Box;
-    shape.size = p.vector3(node["size"], what + ".size");
-    for (int i = 0; i < 3; ++i) {
-      if (!(shape.size[i] > 0)) p.fail(node["size"][i], what + ".size must be positive");
-      if (shape.size[i] > kMaxExtent) p.fail(node["size"][i], what + ".size " + kMaxExtentText);
-    }
+    node["size"].numbers(3);  // the list's own mistakes first, then each length's
+    for (int i = 0; i < 3; ++i) shape.size[i] = extent(node["size"][static_cast<std::size_t>(i)]);
   } else if (type == "sphere") {
-    p.checkKeys(node, what + " (sphere)",
-                {"name", "shape", "radius", "pos", "rpy", "fixed", "mass"});
-    if (!node["radius"]) p.fail(node, what + ": a sphere needs a 'radius'");
+    node.checkKeys({"name", "shape", "radius", "pos", "rpy", "fixed", "mass"});
+    node.require("radius", "in m");
     shape.type = ShapeType::Sphere;
-    shape.radius = p.positive(node["radius"], what + ".radius");
-    if (shape.radius > kMaxExtent) p.fail(node["radius"], what + ".radius " + kMaxExtentText);
-  } else if (type == "cylinder") {
-    p.checkKeys(node, what + " (cylinder)",
-                {"name", "shape", "radius", "length", "pos", "rpy", "fixed", "mass"});
-    if (!node["radius"] || !node["length"])
-      p.fail(node, what + ": a cylinder needs 'radius' and 'length' (along its z axis)");
-    shape.type = ShapeType::Cylinder;
-    shape.radius = p.positive(node["radius"], what + ".radius");
-    shape.length = p.positive(node["length"], what + ".length");
-    if (shape.radius > kMaxExtent) p.fail(node["radius"], what + ".radius " + kMaxExtentText);
-    if (shape.length > kMaxExtent) p.fail(node["length"], what + ".length " + kMaxExtentText);
+    shape.radius = extent(node["radius"]);
   } else {
-    p.fail(node["shape"],
-           what + ": unknown shape '" + type + "' (expected box, sphere or cylinder)");
+    node.checkKeys({"name", "shape", "radius", "length", "pos", "rpy", "fixed", "mass"});
+    node.require("radius", "in m");
+    node.require("length", "in m, along the cylinder's z axis");
+    shape.type = ShapeType::Cylinder;
+    shape.radius = extent(node["radius"]);
+    shape.length = extent(node["length"]);
   }
   return shape;
 }
 
-ObjectSpec parseObject(const Parser& p, const YAML::Node& node, std::size_t index) {
-  std::string what = "world.objects[" + std::to_string(index) + "]";
-  p.requireMap(node, what);
-  if (!node["name"]) p.fail(node, what + " needs a 'name'");
+ObjectSpec parseObject(ConfigNode node) {
+  node.expectMap();
+  node.require("name", "what facts and activities call the object");
   ObjectSpec object;
-  object.where = p.where(node);
-  object.info.name = p.text(node["name"], what + ".name");
-  what = "object '" + object.info.name + "'";
-  object.info.shape = parseShape(p, node, what);
-  object.info.pose = parsePose(p, node, what);
-  object.info.fixed = node["fixed"] ? p.boolean(node["fixed"], what + ".fixed") : false;
-  object.mass = node["mass"] ? p.positive(node["mass"], what + ".mass")
-                             : kDefaultDensity * shapeVolume(object.info.shape);
+  object.where = where(node);
+  object.info.name = node["name"].nonEmptyString();
+  // Messages name the object by its name: nobody counts list items.
+  const std::string list = node.path().substr(0, node.path().rfind('['));
+  node = node.renamed(list + "['" + object.info.name + "']");
+  object.info.shape = parseShape(node);
+  object.info.pose = parsePose(node);
+  object.info.fixed = node.has("fixed") ? node["fixed"].boolean() : false;
+  object.mass = node.has("mass") ? node["mass"].positive()
+                                 : kDefaultDensity * shapeVolume(object.info.shape);
   return object;
 }
 
-SimulationSpec parseSimulation(const Parser& p, const YAML::Node& node) {
-  p.requireMap(node, "world.simulation");
-  p.checkKeys(node, "world.simulation", {"integrator", "step", "accuracy"});
+SimulationSpec parseSimulation(const ConfigNode& node) {
+  node.checkKeys({"integrator", "step", "accuracy"});
   SimulationSpec sim;
-  if (const YAML::Node integrator = node["integrator"]) {
-    const std::string name = p.text(integrator, "simulation.integrator");
-    if (name == "semi_explicit_euler") {
-      sim.integrator = IntegratorType::SemiExplicitEuler;
-    } else if (name == "rk_merson") {
-      sim.integrator = IntegratorType::RungeKuttaMerson;
-    } else {
-      p.fail(integrator,
-             "unknown integrator '" + name + "' (expected semi_explicit_euler or rk_merson)");
-    }
+  if (node.has("integrator"))
+    sim.integrator = node["integrator"].choice({"semi_explicit_euler", "rk_merson"}) == "rk_merson"
+                         ? IntegratorType::RungeKuttaMerson
+                         : IntegratorType::SemiExplicitEuler;
+  if (const ConfigNode step = node["step"]) {
+    sim.step = step.positive();
+    // The driver runs at >= 1 kHz (docs/world.md); the step is its period.
+    if (sim.step > 1e-3) step.mustBe("at most 0.001 s (the driver runs at 1 kHz or faster)");
   }
-  if (node["step"]) {
-    sim.step = p.positive(node["step"], "simulation.step");
-    // The driver must run at >= 1 kHz (SPEC §6); the step is its period.
-    if (sim.step > 1e-3) p.fail(node["step"], "simulation.step must be at most 0.001 s (1 kHz)");
-  }
-  if (node["accuracy"]) sim.accuracy = p.positive(node["accuracy"], "simulation.accuracy");
+  if (node.has("accuracy")) sim.accuracy = node["accuracy"].positive();
   return sim;
 }
 
-ContactSpec parseContact(const Parser& p, const YAML::Node& node) {
-  p.requireMap(node, "world.contact");
-  p.checkKeys(node, "world.contact", {"friction", "stiffness_scale"});
+ContactSpec parseContact(const ConfigNode& node) {
+  node.checkKeys({"friction", "stiffness_scale"});
   ContactSpec contact;
-  if (node["friction"]) {
-    contact.friction = p.number(node["friction"], "contact.friction");
-    if (contact.friction < 0) p.fail(node["friction"], "contact.friction must not be negative");
-  }
-  if (node["stiffness_scale"])
-    contact.stiffnessScale = p.positive(node["stiffness_scale"], "contact.stiffness_scale");
+  if (node.has("friction")) contact.friction = node["friction"].nonNegative();
+  if (node.has("stiffness_scale")) contact.stiffnessScale = node["stiffness_scale"].positive();
   return contact;
 }
 
@@ -291,28 +182,30 @@ double shapeVolume(const relact::Shape& shape) {
   return 0.0;
 }
 
-WorldSpec parseWorldSpec(const YAML::Node& world, const std::string& scenarioFile) {
-  const Parser p(scenarioFile);
+WorldSpec parseWorldSpec(const ConfigNode& world) {
   WorldSpec spec;
-  spec.scenarioFile = scenarioFile;
-  if (!world || world.IsNull()) return spec;
-  p.requireMap(world, "world");
-  p.checkKeys(world, "world", {"robot", "objects", "gravity", "floor", "simulation", "contact"});
-  if (world["robot"]) spec.robot = parseRobot(p, world["robot"]);
-  if (const YAML::Node objects = world["objects"]) {
-    if (!objects.IsSequence()) p.fail(objects, "world.objects must be a list");
+  spec.scenarioFile = world.file();
+  if (!world || world.isNull()) return spec;
+  world.checkKeys({"robot", "objects", "gravity", "floor", "simulation", "contact"});
+  if (world.has("robot")) spec.robot = parseRobot(world["robot"]);
+  if (const ConfigNode objects = world["objects"]) {
     std::set<std::string> names;
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      spec.objects.push_back(parseObject(p, objects[i], i));
+    for (const ConfigNode& item : objects.items()) {
+      spec.objects.push_back(parseObject(item));
       if (!names.insert(spec.objects.back().info.name).second)
-        p.fail(objects[i], "duplicate object name '" + spec.objects.back().info.name + "'");
+        item.fail(objects.name() + " has a duplicate object name '" +
+                  spec.objects.back().info.name + "'");
     }
   }
-  if (world["gravity"]) spec.gravity = p.number(world["gravity"], "world.gravity");
-  if (world["floor"]) spec.floor = p.boolean(world["floor"], "world.floor");
-  if (world["simulation"]) spec.simulation = parseSimulation(p, world["simulation"]);
-  if (world["contact"]) spec.contact = parseContact(p, world["contact"]);
+  if (world.has("gravity")) spec.gravity = world["gravity"].number();
+  if (world.has("floor")) spec.floor = world["floor"].boolean();
+  if (world.has("simulation")) spec.simulation = parseSimulation(world["simulation"]);
+  if (world.has("contact")) spec.contact = parseContact(world["contact"]);
   return spec;
+}
+
+WorldSpec parseWorldSpec(const YAML::Node& world, const std::string& scenarioFile) {
+  return parseWorldSpec(ConfigNode::fromYaml(world, scenarioFile, "world"));
 }
 
 }  // namespace relact::internal

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "relact/ConfigNode.h"
 #include "relact/Shapes.h"
 
 namespace relact::internal {
@@ -77,8 +78,11 @@ struct WorldSpec {
   std::string scenarioFile;
 };
 
-/// Parses the `world:` node of a scenario (SPEC §8). Paths are relative to the scenario file.
-/// Unknown keys, wrong types, bad shapes or sizes: InputError(scenarioFile, line, column, msg).
+/// Parses the `world:` node of a scenario (docs/world.md). Paths are relative to its file.
+/// Unknown keys, wrong types, bad shapes or sizes: InputError with the file, line and column,
+/// worded as every configuration file's (relact/ConfigNode.h).
+WorldSpec parseWorldSpec(const relact::ConfigNode& world);
+/// The same for a node read with yaml-cpp (messages name it `world`).
 WorldSpec parseWorldSpec(const YAML::Node& world, const std::string& scenarioFile);
 
 /// Volume of a primitive shape, m^3.

@@ -72,32 +72,36 @@ const std::string kSpecsHead = "T: 10\nduration: 1\nobjectives:\n  - { type: res
 TEST_SUITE("fuzz.regressions") {
   TEST_CASE("KOMO specs: a key with a line break is escaped, the message stays one line") {
     CHECK(specsError(kSpecsHead + "\"constrai\\nts\": 1\n") ==
-          "s.yaml:5:1: key 'constrai\\nts': unknown key");
+          "s.yaml:5:1: the KOMO specs file has an unknown key 'constrai\\nts' "
+          "(expected one of: T, constraints, duration, k, objectives, output, smoothness_weight, "
+          "solver, velocity_weight)");
   }
 
   TEST_CASE("KOMO specs and world: a list as a key is an error, not a yaml-cpp exception") {
-    CHECK(specsError(kSpecsHead + "[1, 2]: 3\n") == "s.yaml:5:1: a key must be a plain name");
+    CHECK(specsError(kSpecsHead + "[1, 2]: 3\n") ==
+          "s.yaml:5:1: the KOMO specs file has a list of 2 as a key, not a plain name");
     CHECK(specsError("T: 10\nduration: 1\nobjectives:\n  - { type: reach, target, [1, 2, 3] }\n") ==
-          "s.yaml:4:28: key 'objectives[0]': a key must be a plain name");
+          "s.yaml:4:28: objectives[0] has a list of 3 as a key, not a plain name");
     CHECK(worldError("objects: []\n[1, 2]: 3\n") ==
-          "w.yaml:2:1: a key in world must be a plain name");
+          "w.yaml:2:1: world has a list of 2 as a key, not a plain name");
   }
 
   TEST_CASE("KOMO specs: an integer beyond int's range is an error, not a conversion") {
     CHECK(specsError("T: 1e20\nduration: 1\nobjectives:\n  - { type: rest }\n") ==
-          "s.yaml:1:4: key 'T': expected an integer, got '1e20'");
+          "s.yaml:1:4: T must be an integer in [2, 100000], not '1e20'");
     CHECK(specsError("T: .nan\nduration: 1\nobjectives:\n  - { type: rest }\n") ==
-          "s.yaml:1:4: key 'T': expected a finite number, got '.nan'");
+          "s.yaml:1:4: T must be an integer in [2, 100000], not '.nan'");
   }
 
   TEST_CASE("KOMO specs: an infinite duration is refused") {
     CHECK(specsError("T: 10\nduration: .inf\nobjectives:\n  - { type: rest }\n") ==
-          "s.yaml:2:11: key 'duration': expected a finite number, got '.inf'");
+          "s.yaml:2:11: duration must be a finite number, not '.inf'");
   }
 
   TEST_CASE("scenario: max_chain_iterations beyond int's range is an error") {
     CHECK(scenarioError("name: x\nkernel: { max_chain_iterations: 1e300 }\n") ==
-          "s.yaml:2:33: kernel.max_chain_iterations must be an integer in [1, 1000000000]");
+          "s.yaml:2:33: kernel.max_chain_iterations must be an integer in [1, 1000000000], not "
+          "'1e300'");
   }
 
   TEST_CASE("scenario: NaN and infinity are refused where a number is read") {
@@ -105,12 +109,12 @@ TEST_SUITE("fuzz.regressions") {
           "s.yaml:2:20: kernel.timeout must be a finite number, not '.nan'");
     CHECK(
         worldError("objects:\n  - { name: b, shape: sphere, radius: 0.1, pos: [0, .inf, 0] }\n") ==
-        "w.yaml:2:53: object 'b'.pos must be a finite number, not '.inf'");
+        "w.yaml:2:53: world.objects['b'].pos[1] must be a finite number, not '.inf'");
   }
 
   TEST_CASE("world: an object too large for Simbody's inertia is an error at its size") {
     CHECK(worldError("objects:\n  - { name: slab, shape: box, size: [1e300, 1, 1] }\n") ==
-          "w.yaml:2:38: object 'slab'.size must be at most 10000 m");
+          "w.yaml:2:38: world.objects['slab'].size[0] must be at most 10000 m, not '1e300'");
   }
 
   TEST_CASE("scenario: YAML nested past yaml-cpp's depth limit names the limit") {

@@ -27,6 +27,7 @@ add_executable(kernel_tests
   SdkHeaderTests.cpp
   Subprocess.cpp)
 target_link_libraries(kernel_tests PRIVATE relact::kernel relact::testing doctest::doctest)
+target_link_libraries(kernel_tests PRIVATE komo_core)  # ScenarioTests: KOMO specs messages
 target_compile_definitions(kernel_tests PRIVATE
   TEST_PLUGIN_DIR="${test_plugin_dir}"
   TEST_ACTIVITIES="${test_plugin_dir}/good/TestActivities.so"

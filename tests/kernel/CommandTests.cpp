@@ -58,7 +58,7 @@ TEST_CASE("run: a fail fact exits 1, so does a timeout") {
 TEST_CASE("check and run: a bad scenario exits 2 naming the file and line") {
   ProcessResult r = runRelact({"check", data("unknown_key.yaml")});
   CHECK(r.exitCode == 2);
-  CHECK(r.err.find("unknown_key.yaml:3:1: unknown key 'colour'") != std::string::npos);
+  CHECK(r.err.find("unknown_key.yaml:3:1: the scenario has an unknown key 'colour'") != std::string::npos);
   ProcessResult w = runRelact({"run", data("wrong_type.yaml")});
   CHECK(w.exitCode == 2);
   CHECK(w.err.find("wrong_type.yaml:3:") != std::string::npos);

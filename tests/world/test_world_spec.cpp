@@ -92,7 +92,8 @@ robot:
   }
 
   TEST_CASE("unknown shape") {
-    expectError("objects:\n  - { name: a, shape: cone, radius: 1 }\n", 2, "unknown shape 'cone'");
+    expectError("objects:\n  - { name: a, shape: cone, radius: 1 }\n", 2,
+                "world.objects['a'].shape must be 'box', 'sphere' or 'cylinder', not 'cone'");
   }
   TEST_CASE("negative and zero sizes") {
     expectError("objects:\n  - { name: a, shape: sphere, radius: -0.1 }\n", 2, "positive");
@@ -115,12 +116,14 @@ robot:
         "objects:\n  - { name: a, shape: sphere, radius: 1, pos: [0, 0, 0], fixed: maybe }\n", 2,
         "true or false");
     expectError("objects: { a: 1 }\n", 1, "list");
-    expectError("robot:\n  q0: [0, 0]\n", 2, "needs a 'urdf'");
-    expectError("simulation: { integrator: verlet }\n", 1, "unknown integrator");
+    expectError("robot:\n  q0: [0, 0]\n", 2, "world.robot needs 'urdf'");
+    expectError("simulation: { integrator: verlet }\n", 1,
+                "world.simulation.integrator must be 'semi_explicit_euler' or 'rk_merson'");
     expectError("simulation: { step: 0.01 }\n", 1, "1 kHz");
   }
   TEST_CASE("missing and duplicate names") {
-    expectError("objects:\n  - { shape: sphere, radius: 1 }\n", 2, "needs a 'name'");
+    expectError("objects:\n  - { shape: sphere, radius: 1 }\n", 2,
+                "world.objects[0] needs 'name'");
     expectError(
         "objects:\n  - { name: a, shape: sphere, radius: 1 }\n  - { name: a, shape: sphere, "
         "radius: 1 }\n",

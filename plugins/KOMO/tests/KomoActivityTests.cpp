@@ -119,7 +119,7 @@ TEST_CASE("broken.yaml: fileerr KOMO whose message names the file, the line and 
   REQUIRE(h.runUntil("(fileerr KOMO)", 1.0));
   const std::string msg = stateFact(h, "fileerr");
   CHECK(msg.find("broken.yaml:3") != std::string::npos);
-  CHECK(msg.find("key 'T'") != std::string::npos);
+  CHECK(msg.find("T must be an integer") != std::string::npos);
   CHECK_FALSE(fs::exists(h.outputDir() + "/trajectory.dat"));
 }
 

@@ -197,17 +197,18 @@ TEST_CASE("broken specs name the file, the key and the line") {
   };
   const std::string ok = "T: 10\nduration: 1\nobjectives:\n  - { type: rest }\n";
   CHECK(message(ok) == "no error");
-  CHECK(message("duration: 1\nobjectives: []\n").find("key 'T': missing") != std::string::npos);
-  CHECK(message(ok + "colour: red\n") == "specs.yaml:5:1: key 'colour': unknown key");
+  CHECK(message("duration: 1\nobjectives: []\n").find("the KOMO specs file needs 'T'") != std::string::npos);
+  CHECK(message(ok + "colour: red\n").rfind(
+            "specs.yaml:5:1: the KOMO specs file has an unknown key 'colour'", 0) == 0);
   CHECK(message("T: ten\nduration: 1\nobjectives:\n  - { type: rest }\n") ==
-        "specs.yaml:1:4: key 'T': expected a number, got 'ten'");
-  CHECK(message(ok + "k: 3\n").find("key 'k'") != std::string::npos);
+        "specs.yaml:1:4: T must be an integer in [2, 100000], not 'ten'");
+  CHECK(message(ok + "k: 3\n").find("k must be 1 or 2") != std::string::npos);
   CHECK(message("T: 10\nduration: 1\nobjectives:\n  - { type: reach, frame: endeff }\n")
-            .find("specs.yaml:4:5: key 'objectives[0]': a reach objective needs 'target'") !=
+            .find("specs.yaml:4:5: objectives[0] needs 'target'") !=
         std::string::npos);
   CHECK(message(ok + "constraints:\n  - { type: collision, margin: [1] }\n")
-            .find("key 'constraints[0].margin': expected a number") != std::string::npos);
-  CHECK(message("T: [1\n").find("not valid YAML") != std::string::npos);
+            .find("constraints[0].margin must be a number") != std::string::npos);
+  CHECK(message("T: [1\n").find("YAML syntax error") != std::string::npos);
   try {
     loadSpecs(kConfigs + "/broken.yaml");
     FAIL("broken.yaml loaded");

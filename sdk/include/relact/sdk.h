@@ -4,6 +4,8 @@
 #include "relact/ActivityContext.h"
 #include "relact/ActivityException.h"
 #include "relact/ActivityS.h"
+#include "relact/ConfigNode.h"
+#include "relact/InputError.h"
 #include "relact/KinematicModel.h"
 #include "relact/OwnedFacts.h"
 #include "relact/ParamCheck.h"

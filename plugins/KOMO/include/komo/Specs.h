@@ -1,24 +1,23 @@
 #pragma once
 // A KOMO problem as the specs YAML file states it (SPEC §7), before it meets a robot and a world.
+#include <relact/InputError.h>
+
 #include <Eigen/Core>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace relact::komo {
 
-/// An invalid specs file: names the file, the key and the YAML line and column (one line).
-class SpecsError : public std::runtime_error {
+/// An invalid specs file, or specs that do not fit the robot and the world: names the file, the
+/// line and column, and the key (`objectives[0].frame`), worded as every configuration file's
+/// mistakes (relact/ConfigNode.h). An InputError, so one catch serves every file kind.
+class SpecsError : public relact::InputError {
  public:
+  /// `what` follows the key in the message: "objectives[0].frame: unknown frame 'hand'".
   SpecsError(const std::string& file, int line, const std::string& key, const std::string& what,
              int column = 0);
-  const std::string& key() const { return key_; }
-  int line() const { return line_; }
-
- private:
-  std::string key_;
-  int line_;
+  explicit SpecsError(const relact::InputError& error) : relact::InputError(error) {}
 };
 
 /// A time window as fractions of the duration, [0, 1].

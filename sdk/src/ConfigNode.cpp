@@ -1,0 +1,271 @@
+#include "relact/ConfigNode.h"
+
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace relact {
+namespace {
+
+using Kind = ConfigNode::Data::Kind;
+
+/// 'a', 'b' or 'c'
+std::string alternatives(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out += i + 1 == words.size() ? " or " : ", ";
+    out += "'" + words[i] + "'";
+  }
+  return out;
+}
+
+}  // namespace
+
+ConfigNode ConfigNode::load(const std::string& file, const std::string& label) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, 0, "cannot read the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file, label);
+}
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& file,
+                             const std::string& label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp stops at its depth limit with the message "bad file", which misleads.
+    throw InputError(file, e.mark.line + 1, e.mark.column + 1,
+                     "YAML nested too deeply (more than " + std::to_string(e.depth()) + " levels)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
+  }
+  ConfigNode node = fromYaml(root, file, "", label);
+  // An empty document is an empty top: its place is the file's start.
+  if (node.line_ == 0) node.line_ = node.column_ = 1;
+  return node;
+}
+
+void ConfigNode::failConversion(const std::string& file, int line, int column,
+                                const std::string& message) {
+  throw InputError(file, line, column, message);
+}
+
+ConfigNode::ConfigNode()
+    : file_(std::make_shared<const std::string>()), label_(std::make_shared<const std::string>()) {}
+
+ConfigNode::ConfigNode(std::shared_ptr<const std::string> file,
+                       std::shared_ptr<const std::string> label, std::shared_ptr<const Data> data,
+                       std::string path, int line, int column)
+    : file_(std::move(file)),
+      label_(std::move(label)),
+      data_(std::move(data)),
+      path_(std::move(path)),
+      line_(data_ ? data_->line : line),
+      column_(data_ ? data_->column : column) {}
+
+ConfigNode ConfigNode::child(std::shared_ptr<const Data> data, std::string path) const {
+  // A missing child is reported at its map's place: that is where the key should go.
+  return ConfigNode(file_, label_, std::move(data), std::move(path), line_, column_);
+}
+
+bool ConfigNode::isNull() const { return data_ && data_->kind == Kind::Null; }
+bool ConfigNode::isScalar() const { return data_ && data_->kind == Kind::Scalar; }
+bool ConfigNode::isList() const { return data_ && data_->kind == Kind::List; }
+bool ConfigNode::isMap() const { return data_ && data_->kind == Kind::Map; }
+bool ConfigNode::quoted() const { return isScalar() && data_->quoted; }
+
+std::size_t ConfigNode::size() const {
+  if (isList()) return data_->items.size();
+  if (isMap()) return data_->items.size() / 2;
+  return 0;
+}
+
+std::string ConfigNode::name() const { return path_.empty() ? *label_ : path_; }
+
+ConfigNode ConfigNode::renamed(std::string path) const {
+  ConfigNode out = *this;
+  out.path_ = std::move(path);
+  return out;
+}
+
+ConfigNode ConfigNode::operator[](const std::string& key) const {
+  const std::string path = path_.empty() ? key : path_ + "." + key;
+  if (isMap())
+    for (std::size_t i = 0; i < data_->items.size(); i += 2) {
+      const Data& k = *data_->items[i];
+      if (k.kind == Kind::Scalar && k.scalar == key) return child(data_->items[i + 1], path);
+    }
+  return child(nullptr, path);
+}
+
+ConfigNode ConfigNode::operator[](std::size_t index) const {
+  const std::string path = path_ + "[" + std::to_string(index) + "]";
+  return child(isList() && index < data_->items.size() ? data_->items[index] : nullptr, path);
+}
+
+std::vector<ConfigNode> ConfigNode::items() const {
+  expectList();
+  std::vector<ConfigNode> out;
+  for (std::size_t i = 0; i < data_->items.size(); ++i) out.push_back((*this)[i]);
+  return out;
+}
+
+std::vector<std::pair<std::string, ConfigNode>> ConfigNode::entries() const {
+  expectMap();
+  std::vector<std::pair<std::string, ConfigNode>> out;
+  for (std::size_t i = 0; i < data_->items.size(); i += 2) {
+    const ConfigNode key = child(data_->items[i], path_);
+    // A list or map as a key (`{ [1, 2]: 3 }`) has no name to report or look up.
+    if (!key.isScalar())
+      key.fail(name() + " has " + key.describe() + " as a key, not a plain name");
+    const std::string text = key.data_->scalar;
+    out.emplace_back(text, child(data_->items[i + 1], path_.empty() ? text : path_ + "." + text));
+  }
+  return out;
+}
+
+void ConfigNode::checkKeys(std::initializer_list<const char*> allowed) const {
+  checkKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void ConfigNode::checkKeys(const std::vector<std::string>& allowed) const {
+  expectMap();
+  for (std::size_t i = 0; i < data_->items.size(); i += 2) {
+    const ConfigNode key = child(data_->items[i], path_);
+    if (!key.isScalar())
+      key.fail(name() + " has " + key.describe() + " as a key, not a plain name");
+    const std::string& text = key.data_->scalar;
+    if (std::find(allowed.begin(), allowed.end(), text) != allowed.end()) continue;
+    std::vector<std::string> sorted = allowed;
+    std::sort(sorted.begin(), sorted.end());
+    std::string list;
+    for (const std::string& a : sorted) list += (list.empty() ? "" : ", ") + a;
+    key.renamed(path_.empty() ? text : path_ + "." + text)
+        .fail(name() + " has an unknown key '" + text + "' (expected one of: " + list + ")");
+  }
+}
+
+void ConfigNode::require(const std::string& key, const std::string& hint) const {
+  expectMap();
+  if (!has(key)) fail(name() + " needs '" + key + "' (" + hint + ")");
+}
+
+void ConfigNode::expectMap() const {
+  if (!isMap()) mustBe("a map");
+}
+
+void ConfigNode::expectList() const {
+  if (!isList()) mustBe("a list");
+}
+
+std::string ConfigNode::string() const {
+  if (!isScalar()) mustBe("a string");
+  return data_->scalar;
+}
+
+std::string ConfigNode::nonEmptyString() const {
+  if (!isScalar() || data_->scalar.empty()) mustBe("a non-empty string");
+  return data_->scalar;
+}
+
+double ConfigNode::number() const {
+  if (!isScalar()) mustBe("a number");
+  double value = 0;
+  // yaml-cpp converts a scalar by its text alone: the same spellings as everywhere (.inf, 1e3).
+  if (!YAML::convert<double>::decode(YAML::Node(data_->scalar), value)) mustBe("a number");
+  if (!std::isfinite(value)) mustBe("a finite number");
+  return value;
+}
+
+double ConfigNode::positive() const {
+  const double value = number();
+  if (!(value > 0)) mustBe("positive");
+  return value;
+}
+
+double ConfigNode::nonNegative() const {
+  const double value = number();
+  if (!(value >= 0)) mustBe("zero or positive");
+  return value;
+}
+
+int ConfigNode::integer() const {
+  return integerIn(std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), "an integer");
+}
+
+int ConfigNode::integer(int min, int max) const {
+  return integerIn(min, max, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+}
+
+int ConfigNode::integerIn(int min, int max, const std::string& expected) const {
+  if (!isScalar()) mustBe(expected);
+  double value = 0;
+  if (!YAML::convert<double>::decode(YAML::Node(data_->scalar), value)) mustBe(expected);
+  // Range first: converting a double outside int's range is undefined behaviour.
+  if (!(value >= min && value <= max) || value != std::floor(value)) mustBe(expected);
+  return static_cast<int>(value);
+}
+
+bool ConfigNode::boolean() const {
+  bool value = false;
+  if (!isScalar() || !YAML::convert<bool>::decode(YAML::Node(data_->scalar), value))
+    mustBe("true or false");
+  return value;
+}
+
+std::string ConfigNode::choice(std::initializer_list<const char*> allowed) const {
+  const std::vector<std::string> words(allowed.begin(), allowed.end());
+  if (!isScalar()) mustBe(alternatives(words));
+  if (std::find(words.begin(), words.end(), data_->scalar) == words.end())
+    mustBe(alternatives(words));
+  return data_->scalar;
+}
+
+std::vector<double> ConfigNode::numbers(std::size_t count) const {
+  const std::string expected =
+      count == npos ? "a list of numbers" : "a list of " + std::to_string(count) + " numbers";
+  if (!isList() || (count != npos && size() != count)) mustBe(expected);
+  std::vector<double> out;
+  for (const ConfigNode& item : items()) out.push_back(item.number());
+  return out;
+}
+
+std::vector<std::string> ConfigNode::strings() const {
+  if (isScalar()) return {data_->scalar};
+  if (!isList()) mustBe("a string or a list of strings");
+  std::vector<std::string> out;
+  for (const ConfigNode& item : items()) out.push_back(item.string());
+  return out;
+}
+
+void ConfigNode::fail(const std::string& message) const {
+  throw InputError(*file_, line_, column_, message, path_);
+}
+
+void ConfigNode::mustBe(const std::string& expected) const {
+  fail(name() + " must be " + expected + ", not " + describe());
+}
+
+std::string ConfigNode::describe() const {
+  if (!data_) return "missing";
+  switch (data_->kind) {
+    case Kind::Null:
+      return "empty";
+    case Kind::Scalar:
+      return "'" + data_->scalar + "'";
+    case Kind::List:
+      return data_->items.empty() ? "an empty list" : "a list of " + std::to_string(size());
+    case Kind::Map:
+      return data_->items.empty() ? "an empty map" : "a map";
+  }
+  return "";
+}
+
+}  // namespace relact
