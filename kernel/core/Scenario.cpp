@@ -21,8 +21,8 @@ class ScenarioReader {
     s.dir = fs::absolute(fs::path(s.file)).parent_path().string();
     const ConfigNode root = ConfigNode::load(file_, "the scenario");
     if (root.isNull()) root.fail("the scenario is empty");
-    root.checkKeys({"name", "world", "kernel", "plugins", "facts", "rules_files", "rules",
-                    "events", "goal", "fail", "planning", "share"});
+    root.checkKeys({"name", "world", "kernel", "plugins", "facts", "rules_files", "rules", "events",
+                    "goal", "fail", "planning", "share"});
     if (root.has("name")) s.name = root["name"].string();
     if (root.has("world") && !root["world"].isNull()) s.world = parseWorldSpec(root["world"]);
     if (root.has("kernel")) s.kernel = readKernel(root["kernel"]);
@@ -81,7 +81,8 @@ class ScenarioReader {
   void readPlugins(const ConfigNode& node, Scenario& s) {
     node.checkKeys({"path", "isolate"});
     if (node.has("path"))
-      for (const std::string& p : node["path"].strings()) s.pluginPaths.push_back(resolve(s.dir, p));
+      for (const std::string& p : node["path"].strings())
+        s.pluginPaths.push_back(resolve(s.dir, p));
     if (node.has("isolate")) s.isolate = node["isolate"].strings();
   }
 

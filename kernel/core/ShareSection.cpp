@@ -29,8 +29,9 @@ ShareSettings readShareSection(const ConfigNode& node, const std::string& scenar
   if (node.has("domain")) s.domain = node["domain"].integer(0, 232);
   s.name = node.has("name") ? node["name"].string() : scenarioName;
   if (s.name.empty())
-    node.fail("share needs a 'name' (the scenario has none to take): the other kernels see it "
-              "as the origin of this kernel's facts");
+    node.fail(
+        "share needs a 'name' (the scenario has none to take): the other kernels see it "
+        "as the origin of this kernel's facts");
   if (node.has("publish")) s.publish = patterns(node["publish"]);
   if (node.has("subscribe")) s.subscribe = patterns(node["subscribe"]);
   if (node.has("partition")) s.partition = node["partition"].string();

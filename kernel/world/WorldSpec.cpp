@@ -85,7 +85,8 @@ RobotSpec parseRobot(const ConfigNode& node) {
     robot.basePose = parsePose(base);
   }
   if (const ConfigNode frames = node["frames"])
-    for (const auto& [name, frame] : frames.entries()) robot.frames.push_back(parseFrame(name, frame));
+    for (const auto& [name, frame] : frames.entries())
+      robot.frames.push_back(parseFrame(name, frame));
   if (node.has("driver")) robot.driver = parseDriver(node["driver"]);
   if (node.has("repair_inertia")) robot.repairInertia = node["repair_inertia"].boolean();
   if (node.has("floating_base")) robot.floatingBase = node["floating_base"].boolean();
@@ -137,8 +138,8 @@ ObjectSpec parseObject(ConfigNode node) {
   object.info.shape = parseShape(node);
   object.info.pose = parsePose(node);
   object.info.fixed = node.has("fixed") ? node["fixed"].boolean() : false;
-  object.mass = node.has("mass") ? node["mass"].positive()
-                                 : kDefaultDensity * shapeVolume(object.info.shape);
+  object.mass =
+      node.has("mass") ? node["mass"].positive() : kDefaultDensity * shapeVolume(object.info.shape);
   return object;
 }
 

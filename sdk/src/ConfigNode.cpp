@@ -75,11 +75,21 @@ ConfigNode ConfigNode::child(std::shared_ptr<const Data> data, std::string path)
   return ConfigNode(file_, label_, std::move(data), std::move(path), line_, column_);
 }
 
-bool ConfigNode::isNull() const { return data_ && data_->kind == Kind::Null; }
-bool ConfigNode::isScalar() const { return data_ && data_->kind == Kind::Scalar; }
-bool ConfigNode::isList() const { return data_ && data_->kind == Kind::List; }
-bool ConfigNode::isMap() const { return data_ && data_->kind == Kind::Map; }
-bool ConfigNode::quoted() const { return isScalar() && data_->quoted; }
+bool ConfigNode::isNull() const {
+  return data_ && data_->kind == Kind::Null;
+}
+bool ConfigNode::isScalar() const {
+  return data_ && data_->kind == Kind::Scalar;
+}
+bool ConfigNode::isList() const {
+  return data_ && data_->kind == Kind::List;
+}
+bool ConfigNode::isMap() const {
+  return data_ && data_->kind == Kind::Map;
+}
+bool ConfigNode::quoted() const {
+  return isScalar() && data_->quoted;
+}
 
 std::size_t ConfigNode::size() const {
   if (isList()) return data_->items.size();
@@ -87,7 +97,9 @@ std::size_t ConfigNode::size() const {
   return 0;
 }
 
-std::string ConfigNode::name() const { return path_.empty() ? *label_ : path_; }
+std::string ConfigNode::name() const {
+  return path_.empty() ? *label_ : path_;
+}
 
 ConfigNode ConfigNode::renamed(std::string path) const {
   ConfigNode out = *this;
@@ -201,7 +213,8 @@ int ConfigNode::integer() const {
 }
 
 int ConfigNode::integer(int min, int max) const {
-  return integerIn(min, max, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return integerIn(min, max,
+                   "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
 }
 
 int ConfigNode::integerIn(int min, int max, const std::string& expected) const {

@@ -1,6 +1,5 @@
 // Scenario files: valid ones load; bad ones are InputErrors naming the file and the line.
 #include <doctest/doctest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,7 +14,9 @@ using namespace relact::internal;
 namespace fs = std::filesystem;
 
 namespace {
-std::string data(const char* name) { return std::string(TEST_DATA_DIR) + "/" + name; }
+std::string data(const char* name) {
+  return std::string(TEST_DATA_DIR) + "/" + name;
+}
 
 InputError errorOf(const char* file) {
   try {
@@ -95,10 +96,14 @@ enum class FileKind { Scenario, World, Rules, KomoSpecs };
 
 std::string kindName(FileKind kind) {
   switch (kind) {
-    case FileKind::Scenario: return "scenario";
-    case FileKind::World: return "world";
-    case FileKind::Rules: return "rules";
-    case FileKind::KomoSpecs: return "KOMO specs";
+    case FileKind::Scenario:
+      return "scenario";
+    case FileKind::World:
+      return "world";
+    case FileKind::Rules:
+      return "rules";
+    case FileKind::KomoSpecs:
+      return "KOMO specs";
   }
   return "";
 }
@@ -238,7 +243,7 @@ TEST_CASE("the scenario holds its world parsed, so a bad world is refused when t
     CHECK(s.world->scenarioFile == file.path);
   }
   {
-    // Until the world is built nothing but the reader looks at it: `check` and `run` both stop here.
+    // Refused by the reader, before any world is built: `check` and `run` stop at the same line.
     TempScenario file("world:\n  objects:\n    - { name: box, shape: cone }\n");
     CHECK_THROWS_WITH_AS(loadScenario(file.path),
                          doctest::Contains("s.yaml:3:27: world.objects['box'].shape must be"),
