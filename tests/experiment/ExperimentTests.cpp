@@ -155,7 +155,7 @@ TEST_CASE("broken specs: fileerr KOMO naming the file, exit 1") {
   const Event* e = r.firstAdd("(fileerr KOMO)");
   REQUIRE(e);
   CHECK(e->fact.find("broken.yaml:3") != std::string::npos);
-  CHECK(e->fact.find("'T'") != std::string::npos);
+  CHECK(e->fact.find(": T must be an integer") != std::string::npos);
   CHECK_FALSE(fs::exists(r.outDir / "trajectory.dat"));
 }
 

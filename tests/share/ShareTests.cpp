@@ -130,7 +130,8 @@ TEST_CASE("share section errors name the file and the line") {
   CHECK_THROWS_WITH_AS(loadScenario(bad("{ domain: 7, publish: [\"(pose _\"] }")),
                        doctest::Contains("share.publish"), relact::internal::InputError);
   CHECK_THROWS_WITH_AS(loadScenario(bad("{ domain: 300, publish: [\"(pose _)\"] }")),
-                       doctest::Contains("0..232"), relact::internal::InputError);
+                       doctest::Contains("share.domain must be an integer in [0, 232]"),
+                       relact::internal::InputError);
   CHECK_THROWS_WITH_AS(loadScenario(bad("{ domain: 7 }")),
                        doctest::Contains("'publish' or 'subscribe'"), relact::internal::InputError);
   CHECK_THROWS_WITH_AS(loadScenario(bad("{ domian: 7, publish: [\"(pose _)\"] }")),
