@@ -26,6 +26,7 @@ endfunction()
 
 add_library(relact_common INTERFACE)
 relact_kernel_include_root(relact_common common)
+target_link_libraries(relact_common INTERFACE relact::sdk)  # InputError is the SDK's
 
 foreach(part relational planning world share isolation record core cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

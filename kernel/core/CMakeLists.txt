@@ -21,8 +21,7 @@ add_library(relact_kernel STATIC
   ShareSection.cpp
   SharedState.cpp
   StepWatchdog.cpp
-  TickClock.cpp
-  YamlReader.cpp)
+  TickClock.cpp)
 add_library(relact::kernel ALIAS relact_kernel)
 relact_kernel_include_root(relact_kernel core)
 target_link_libraries(relact_kernel PUBLIC

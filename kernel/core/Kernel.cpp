@@ -76,9 +76,8 @@ KernelServices Kernel::servicesFor(const ActivityType& type) {
 void Kernel::load(const Scenario& scenario) {
   scenario_ = scenario;
   clock_.configure(scenario_.kernel.rateHz, scenario_.kernel.clock);
-  if (scenario_.world && !scenario_.world.IsNull()) {
-    std::unique_ptr<SimWorld> sim =
-        SimWorld::create(parseWorldSpec(scenario_.world, scenario_.file));
+  if (scenario_.world) {
+    std::unique_ptr<SimWorld> sim = SimWorld::create(*scenario_.world);
     for (const std::string& w : sim->warnings()) logger_.warning("world", w);
     simulation_ = sim.get();
     world_ = std::move(sim);
