@@ -15,7 +15,7 @@ using Ipopt::Number;
 Problem objectiveOnly(const Problem& p) {
   Problem o = p;
   o.limitedJoints.clear();
-  o.obstacles.clear();
+  o.pairs.clear();
   return o;
 }
 
@@ -30,8 +30,7 @@ class ReachNlp : public Ipopt::TNLP {
         q_(p.n),
         grad_(p.n) {
     none_.mu = 1.0;
-    bodies_ = static_cast<int>(p.model.collisionBodies().size());
-    perStep_ = bodies_ * static_cast<int>(p.obstacles.size());
+    perStep_ = static_cast<int>(p.pairs.size());
   }
   IpoptOutcome outcome;
 
@@ -126,13 +125,12 @@ class ReachNlp : public Ipopt::TNLP {
     for (int t = 0, c = 0; t < p_.T; ++t) {
       q_ = Eigen::Map<const Eigen::VectorXd>(x + t * p_.n, p_.n);
       p_.model.forwardKinematics(q_, data_);
-      for (int b = 0; b < bodies_; ++b)
-        for (const ObjectInfo& o : p_.obstacles) {
-          const double d = p_.model.distance(data_, b, o, grad_);
-          if (g) g[c] = d;
-          if (jac) Eigen::Map<Eigen::VectorXd>(jac + c * p_.n, p_.n) = grad_;
-          ++c;
-        }
+      for (const CollisionPair& pair : p_.pairs) {
+        const double d = p_.model.distance(data_, pair.body, p_.obstacles[pair.object], grad_);
+        if (g) g[c] = d;
+        if (jac) Eigen::Map<Eigen::VectorXd>(jac + c * p_.n, p_.n) = grad_;
+        ++c;
+      }
     }
   }
 
@@ -143,7 +141,7 @@ class ReachNlp : public Ipopt::TNLP {
   Multipliers none_;
   KinematicData data_;
   Eigen::VectorXd q_, grad_;
-  int bodies_ = 0, perStep_ = 0;
+  int perStep_ = 0;
 };
 
 }  // namespace

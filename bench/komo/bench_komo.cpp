@@ -29,7 +29,7 @@ struct Quality {
 Quality assess(const Problem& p, const Eigen::VectorXd& x) {
   Problem objective = p;
   objective.limitedJoints.clear();
-  objective.obstacles.clear();
+  objective.pairs.clear();
   Evaluator ev(objective);
   Evaluation e = ev.makeEvaluation();
   ev.evaluate(x, Multipliers{Eigen::VectorXd(), 1.0}, false, e);
@@ -41,9 +41,9 @@ Quality assess(const Problem& p, const Eigen::VectorXd& x) {
     for (int j : p.limitedJoints)
       violation = std::max({violation, q[j] - p.upper[j], p.lower[j] - q[j]});
     p.model.forwardKinematics(q, d);
-    for (int b = 0; b < static_cast<int>(p.model.collisionBodies().size()); ++b)
-      for (const ObjectInfo& o : p.obstacles)
-        violation = std::max(violation, p.margin - p.model.distance(d, b, o, g));
+    for (const CollisionPair& pair : p.pairs)
+      violation = std::max(violation,
+                           p.margin - p.model.distance(d, pair.body, p.obstacles[pair.object], g));
   }
   Eigen::MatrixXd traj(p.n, p.T + 1);
   for (int t = 0; t <= p.T; ++t) traj.col(t) = p.configuration(x, t);

@@ -1,12 +1,14 @@
 // The KOMO activity (docs/komo.md): plans a trajectory from the robot's current configuration on a
 // worker thread and writes it to the trajectory file.
 //   (KOMO){ specs="komo/reach_objA.yaml" }
-// FILEERR: specs missing or invalid; ERROR: infeasible, target missed, NaN;
+// FILEERR: specs missing or invalid; ERROR: start in collision, infeasible, target missed, NaN;
+// set-ups that will likely end in contact are logged as warnings before the first iteration;
 // CONV: trajectory written; ABORT: interrupted (the interrupt handler sets it).
 #include <relact/sdk.h>
 
 #include <cstdio>
 
+#include "komo/ProblemChecks.h"
 #include "komo/Solver.h"
 #include "komo/Specs.h"
 #include "komo/TrajectoryFile.h"
@@ -25,11 +27,12 @@ struct KOMO : ThreadedActivity {
     if (const auto floor = world().floor()) objects.push_back(*floor);  // "floor" in specs
     std::unique_ptr<komo::Problem> problem;
     try {
-      problem = std::make_unique<komo::Problem>(specs, model, start.q, objects);
-      problem->floatingBase = start.basePose;
+      problem = std::make_unique<komo::Problem>(specs, model, start.q, objects, start.basePose);
     } catch (const komo::SpecsError& e) {
       throw FileException(e.what());
     }
+    for (const std::string& warning : komo::problemWarnings(*problem, objects))
+      log("KOMO: " + warning, LogLevel::Warning);
     const komo::Result result = komo::solve(
         *problem, specs.solver, [this](const komo::IterationLog& it) { logIteration(it); },
         [this] { return stopRequested(); });

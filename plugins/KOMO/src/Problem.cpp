@@ -31,8 +31,14 @@ std::string objectNames(const std::vector<ObjectInfo>& objects) {
 }  // namespace
 
 Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::VectorXd& start,
-                 const std::vector<ObjectInfo>& objects)
-    : model(m), T(specs.T), n(m.dof()), k(specs.k), tau(specs.duration / specs.T), q0(start) {
+                 const std::vector<ObjectInfo>& objects, const Eigen::Isometry3d& base)
+    : model(m),
+      T(specs.T),
+      n(m.dof()),
+      k(specs.k),
+      tau(specs.duration / specs.T),
+      q0(start),
+      floatingBase(base) {
   if (q0.size() != n)
     throw SpecsError(specs.file, 0, "",
                      "the robot's configuration has size " + std::to_string(q0.size()) +
@@ -79,18 +85,13 @@ Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::Vecto
   }
   if (specs.collision) {
     margin = specs.collision->margin;
-    for (std::size_t b = 0; b < m.collisionBodies().size(); ++b)
-      if (m.linkMoves(m.collisionBodies()[b].link)) bodies.push_back(static_cast<int>(b));
-    if (specs.collision->objects.empty()) obstacles = objects;
-    for (std::size_t i = 0; i < specs.collision->objects.size(); ++i) {
-      const std::string& name = specs.collision->objects[i];
-      const ObjectInfo* o = findObject(objects, name);
-      if (!o)
-        throw SpecsError(specs.file, specs.collision->line,
-                         "constraints.objects[" + std::to_string(i) + "]",
-                         "no world object '" + name + "' (objects: " + objectNames(objects) + ")");
-      obstacles.push_back(*o);
-    }
+    obstacles = collisionObjects(specs, objects);
+    KinematicData start = m.createData();
+    start.floatingBase = floatingBase;
+    m.forwardKinematics(q0, start);
+    CollisionPairs sorted = collisionPairs(m, start, obstacles, margin, specs.jointLimits);
+    pairs = std::move(sorted.constrained);
+    unmovable = std::move(sorted.unmovable);
   }
 }
 
@@ -187,12 +188,10 @@ void Evaluator::addStep(int t, const Multipliers& m, bool derivatives, Evaluatio
     inequalityGradient_[j] = -1.0;
     addInequality(p_.lower[j] - q_[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
   }
-  for (int b : p_.bodies) {
-    for (const ObjectInfo& o : p_.obstacles) {
-      const double d = model.distance(data_, b, o, distanceGradient_);
-      inequalityGradient_ = -distanceGradient_;
-      addInequality(p_.margin - d, m.lambda[constraintIndex_], m.mu, derivatives, out);
-    }
+  for (const CollisionPair& pair : p_.pairs) {
+    const double d = model.distance(data_, pair.body, p_.obstacles[pair.object], distanceGradient_);
+    inequalityGradient_ = -distanceGradient_;
+    addInequality(p_.margin - d, m.lambda[constraintIndex_], m.mu, derivatives, out);
   }
   if (derivatives) {
     out.hessian.addDiagonalBlock((t - 1) * p_.n, blockHessian_);

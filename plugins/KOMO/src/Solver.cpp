@@ -1,5 +1,7 @@
 #include "komo/Solver.h"
 
+#include "komo/ProblemChecks.h"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -16,6 +18,8 @@ const char* statusName(Status s) {
       return "iteration limit";
     case Status::NumericalFailure:
       return "numerical failure";
+    case Status::InfeasibleStart:
+      return "infeasible start";
   }
   return "?";
 }
@@ -160,8 +164,18 @@ class AugmentedLagrangian {
 Result solve(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& x0,
              const IterationCallback& log, const StopFlag& stop) {
   const auto start = std::chrono::steady_clock::now();
-  AugmentedLagrangian al(problem, options);
-  Result r = al.run(x0, log, stop);
+  Result r;
+  if (std::string collision = startCollision(problem, options.constraintTolerance);
+      !collision.empty()) {
+    r.status = Status::InfeasibleStart;
+    r.message = collision;
+    r.x = x0;
+    r.trajectory = toTrajectory(problem, x0);
+    r.iterations = 0;
+  } else {
+    AugmentedLagrangian al(problem, options);
+    r = al.run(x0, log, stop);
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -194,7 +208,8 @@ double reachExcess(const Problem& p, const Eigen::MatrixXd& trajectory, std::str
 }
 
 std::string rejectionReason(const Problem& p, const SolverOptions& o, const Result& r) {
-  if (r.status == Status::NumericalFailure) return r.message;
+  if (r.status == Status::NumericalFailure || r.status == Status::InfeasibleStart)
+    return r.message;
   if (!r.trajectory.allFinite()) return "the trajectory contains NaN";
   std::ostringstream s;
   if (r.maxViolation > o.constraintTolerance) {

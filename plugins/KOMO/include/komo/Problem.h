@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "komo/BandedCholesky.h"
+#include "komo/CollisionPairs.h"
 #include "komo/Specs.h"
 
 namespace relact::komo {
@@ -38,9 +39,11 @@ struct DifferenceTerm {
 
 class Problem {
  public:
-  /// Throws SpecsError when the specs name an unknown frame or object.
+  /// Throws SpecsError when the specs name an unknown frame or object. `floatingBase`: where a
+  /// floating-base robot's base stands (RobotState::basePose); ignored for a fixed base.
   Problem(const Specs& specs, const KinematicModel& model, const Eigen::VectorXd& q0,
-          const std::vector<ObjectInfo>& objects);
+          const std::vector<ObjectInfo>& objects,
+          const Eigen::Isometry3d& floatingBase = Eigen::Isometry3d::Identity());
 
   const KinematicModel& model;
   int T, n, k;
@@ -52,16 +55,17 @@ class Problem {
   Eigen::VectorXd lower, upper;    ///< limits shrunk by the margin
   double margin = 0.0;
   std::vector<ObjectInfo> obstacles;  ///< objects of the collision constraint
-  /// Collision bodies the plan can move: bodies on links rigidly on the base (which no motion
-  /// separates from what they stand on) are not constrained.
-  std::vector<int> bodies;
+  /// (body, obstacle) pairs that keep the margin at every step. Bodies on links rigidly on the
+  /// base (which no motion separates from what they stand on) are in no pair.
+  std::vector<CollisionPair> pairs;
+  /// Pairs left out because no motion can give them the margin (reported as warnings).
+  std::vector<UnmovablePair> unmovable;
   /// Where a floating-base robot's base stands (RobotState::basePose) while the plan runs.
   Eigen::Isometry3d floatingBase = Eigen::Isometry3d::Identity();
 
   int variables() const { return T * n; }
   int constraintsPerStep() const {
-    return 2 * static_cast<int>(limitedJoints.size()) +
-           static_cast<int>(bodies.size() * obstacles.size());
+    return 2 * static_cast<int>(limitedJoints.size()) + static_cast<int>(pairs.size());
   }
   /// Configuration at step t (0..T) of a variable vector.
   Eigen::VectorXd configuration(const Eigen::VectorXd& x, int t) const {

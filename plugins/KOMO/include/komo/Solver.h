@@ -16,7 +16,8 @@ struct IterationLog {
   bool accepted = false;    ///< whether the step lowered the merit
 };
 
-enum class Status { Converged, Stopped, MaxIterations, NumericalFailure };
+/// InfeasibleStart: the start configuration is in collision; nothing was iterated.
+enum class Status { Converged, Stopped, MaxIterations, NumericalFailure, InfeasibleStart };
 const char* statusName(Status s);
 
 struct Result {
@@ -33,7 +34,8 @@ struct Result {
 using IterationCallback = std::function<void(const IterationLog&)>;
 using StopFlag = std::function<bool()>;
 
-/// Solves from x0 (e.g. problem.stationary()). `stop` is polled before every iteration.
+/// Solves from x0 (e.g. problem.stationary()). `stop` is polled before every iteration. A start
+/// configuration in collision (startCollision) returns at once with InfeasibleStart.
 Result solve(const Problem& problem, const SolverOptions& options, const Eigen::VectorXd& x0,
              const IterationCallback& log = {}, const StopFlag& stop = {});
 Result solve(const Problem& problem, const SolverOptions& options,

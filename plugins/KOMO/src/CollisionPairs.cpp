@@ -1,0 +1,131 @@
+#include "komo/CollisionPairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace relact::komo {
+
+namespace {
+
+const ObjectInfo* findObject(const std::vector<ObjectInfo>& objects, const std::string& name) {
+  for (const ObjectInfo& o : objects)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+std::string objectNames(const std::vector<ObjectInfo>& objects) {
+  std::string out;
+  for (const ObjectInfo& o : objects) out += (out.empty() ? "" : ", ") + o.name;
+  return out.empty() ? "none" : out;
+}
+
+int jointOfChild(const KinematicModel& model, int link) {
+  const auto& joints = model.joints();
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (joints[j].childLink == link) return static_cast<int>(j);
+  return -1;
+}
+
+/// The largest change of a joint's value from `value` within [lower, upper] (infinite when a
+/// limit is).
+double largestChange(double value, double lower, double upper) {
+  return std::max(upper - value, value - lower);
+}
+
+/// How far the joint moves world point p at most (the joint's frame as in data).
+double jointMotionBound(const KinematicModel& model, const KinematicData& data, int ji,
+                        const Eigen::Vector3d& p, bool withinLimits) {
+  const KinematicJoint& j = model.joints()[ji];
+  const double inf = std::numeric_limits<double>::infinity();
+  if (j.qIndex < 0) return 0.0;  // fixed, or the floating base, which the plan does not move
+  const double multiplier = j.mimic >= 0 ? std::abs(j.multiplier) : 1.0;
+  const double change =
+      withinLimits ? multiplier * largestChange(data.q[j.qIndex], model.lowerLimits()[j.qIndex],
+                                                model.upperLimits()[j.qIndex])
+                   : inf;
+  switch (j.type) {
+    case JointType::Revolute:
+    case JointType::Continuous: {
+      const Eigen::Vector3d& u = data.jointAxisWorld[ji];
+      const Eigen::Vector3d r = p - data.jointOriginWorld[ji];
+      const double radius = (r - r.dot(u) * u).norm();
+      // A rotation by at most `change` moves p along a chord of its circle.
+      return 2 * radius * std::sin(std::min(change, M_PI) / 2);
+    }
+    case JointType::Prismatic:
+      return change;
+    case JointType::Planar:
+      return inf;
+    case JointType::Fixed:
+    case JointType::Floating:
+      break;
+  }
+  return 0.0;
+}
+
+/// Sum over the joints that move `link` of their bounds: with the joints' axes placed as in
+/// data, any motion is a product of one motion per joint, and each adds at most its own bound
+/// for p to the displacement.
+double pointMotionBound(const KinematicModel& model, const KinematicData& data, int link,
+                        const Eigen::Vector3d& p, bool withinLimits) {
+  double bound = 0;
+  for (int l = link; l > 0;) {
+    const int ji = jointOfChild(model, l);
+    if (ji < 0) break;
+    bound += jointMotionBound(model, data, ji, p, withinLimits);
+    l = model.joints()[ji].parentLink;
+  }
+  return bound;
+}
+
+}  // namespace
+
+std::vector<ObjectInfo> collisionObjects(const Specs& specs, const std::vector<ObjectInfo>& world) {
+  if (!specs.collision) return {};
+  const CollisionConstraint& c = *specs.collision;
+  if (c.objects.empty()) return world;
+  std::vector<ObjectInfo> out;
+  for (std::size_t i = 0; i < c.objects.size(); ++i) {
+    const ObjectInfo* o = findObject(world, c.objects[i]);
+    if (!o)
+      throw SpecsError(specs.file, c.line, "constraints.objects[" + std::to_string(i) + "]",
+                       "no world object '" + c.objects[i] + "' (objects: " + objectNames(world) +
+                           ")");
+    out.push_back(*o);
+  }
+  return out;
+}
+
+double motionBound(const KinematicModel& model, const KinematicData& data, int body,
+                   bool withinLimits) {
+  const CollisionBody& c = model.collisionBodies().at(body);
+  const Eigen::Isometry3d& pose = data.linkPose[c.link];
+  // The displacement of a point of the segment is affine in its parameter, so its largest norm
+  // is at an end.
+  return std::max(pointMotionBound(model, data, c.link, pose * c.a, withinLimits),
+                  pointMotionBound(model, data, c.link, pose * c.b, withinLimits));
+}
+
+CollisionPairs collisionPairs(const KinematicModel& model, const KinematicData& start,
+                              const std::vector<ObjectInfo>& objects, double margin,
+                              bool withinLimits) {
+  CollisionPairs out;
+  Eigen::VectorXd gradient(model.dof());
+  for (std::size_t b = 0; b < model.collisionBodies().size(); ++b) {
+    if (!model.linkMoves(model.collisionBodies()[b].link)) continue;
+    const int body = static_cast<int>(b);
+    const double reach = motionBound(model, start, body, withinLimits);
+    for (std::size_t o = 0; o < objects.size(); ++o) {
+      const CollisionPair pair{body, static_cast<int>(o)};
+      const double distance = model.distance(start, body, objects[o], gradient);
+      if (distance + reach < margin)
+        out.unmovable.push_back({pair, distance, reach});
+      else
+        out.constrained.push_back(pair);
+    }
+  }
+  return out;
+}
+
+}  // namespace relact::komo
