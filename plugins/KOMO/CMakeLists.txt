@@ -3,7 +3,7 @@
 # visibility, no STB_GNU_UNIQUE symbols) to keep hot reload working.
 add_library(komo_core STATIC
   src/BandedCholesky.cpp src/CollisionPairs.cpp src/Problem.cpp src/ProblemChecks.cpp src/Solver.cpp
-  src/Specs.cpp src/TrajectoryFile.cpp)
+  src/Specs.cpp src/StepCollisions.cpp src/TrajectoryFile.cpp)
 target_include_directories(komo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(komo_core PUBLIC relact::sdk yaml-cpp)
 set_target_properties(komo_core PROPERTIES CXX_VISIBILITY_PRESET hidden

@@ -9,6 +9,9 @@ void BandedMatrix::resize(int size, int bandwidth) {
   size_ = size;
   p_ = std::min(bandwidth, std::max(size - 1, 0));
   band_.setZero(size_, p_ + 1);
+  first_.resize(static_cast<std::size_t>(size_));
+  inverseDiagonal_.resize(static_cast<std::size_t>(size_));
+  for (int i = 0; i < size_; ++i) first_[static_cast<std::size_t>(i)] = std::max(0, i - p_);
 }
 
 void BandedMatrix::addDiagonalBlock(int offset, const Eigen::Ref<const Eigen::MatrixXd>& block) {
@@ -40,40 +43,50 @@ Eigen::MatrixXd BandedMatrix::toDense() const {
 }
 
 bool BandedMatrix::factorize() {
-  // Raw row pointers: the dot products are short (<= p), Eigen's segment overhead dominated.
+  // Raw pointers: the loops are short (<= p), Eigen's segment overhead would dominate.
   const int w = p_ + 1;
   double* band = band_.data();
+  // Each row's first nonzero column: L has A's profile, so the sums start there. KOMO's rows
+  // of one time step start at the same column, up to n - 1 columns later than the band.
+  for (int i = 0; i < size_; ++i) {
+    const double* row = band + static_cast<std::ptrdiff_t>(i) * w;
+    int c = std::max(0, p_ - i);
+    while (c < p_ && row[c] == 0.0) ++c;
+    first_[i] = i - p_ + c;
+  }
   for (int i = 0; i < size_; ++i) {
     double* rowI = band + static_cast<std::ptrdiff_t>(i) * w;  // rowI[c] = L(i, i - p + c)
-    const int k0 = std::max(0, i - p_);
-    for (int j = k0; j <= i; ++j) {
-      const double* rowJ = band + static_cast<std::ptrdiff_t>(j) * w;
-      const double* a = rowI + (k0 - i + p_);
-      const double* b = rowJ + (k0 - j + p_);
-      double s = rowI[j - i + p_];
-      for (int c = 0, len = j - k0; c < len; ++c) s -= a[c] * b[c];
-      if (j < i) {
-        rowI[j - i + p_] = s / rowJ[p_];
-      } else {
-        if (!(s > 0) || !std::isfinite(s)) return false;
-        rowI[p_] = std::sqrt(s);
-      }
+    // Row i is a forward substitution with the rows above. Once L(i, j) is known it is
+    // subtracted from all later entries of the row at once: those updates are independent of
+    // each other, where a dot product per entry would be one chain of dependent additions.
+    for (int j = first_[i]; j < i; ++j) {
+      const double lij = (rowI[j - i + p_] *= inverseDiagonal_[j]);
+      if (lij == 0.0) continue;
+      // L(jj, j) for jj = j + 1 .. i - 1, a column of the band: stride w - 1.
+      const double* column = band + static_cast<std::ptrdiff_t>(j + 1) * w + (p_ - 1);
+      double* target = rowI + (j + 1 - i + p_);
+      for (int jj = j + 1; jj < i; ++jj, column += w - 1, ++target) *target -= lij * *column;
+      rowI[p_] -= lij * lij;
     }
+    const double d = rowI[p_];
+    if (!(d > 0) || !std::isfinite(d)) return false;
+    rowI[p_] = std::sqrt(d);
+    inverseDiagonal_[i] = 1.0 / rowI[p_];
   }
   return true;
 }
 
 void BandedMatrix::solveInPlace(Eigen::VectorXd& b) const {
   for (int i = 0; i < size_; ++i) {  // L y = b
-    const int k0 = std::max(0, i - p_);
+    const int k0 = first_[i];
     const int len = i - k0;
     double s = b[i];
     if (len > 0) s -= band_.row(i).segment(k0 - i + p_, len).dot(b.segment(k0, len));
-    b[i] = s / at(i, i);
+    b[i] = s * inverseDiagonal_[i];
   }
   for (int i = size_ - 1; i >= 0; --i) {  // L^T x = y, row by row as axpy updates
-    b[i] /= at(i, i);
-    const int k0 = std::max(0, i - p_);
+    b[i] *= inverseDiagonal_[i];
+    const int k0 = first_[i];
     const int len = i - k0;
     if (len > 0) b.segment(k0, len) -= b[i] * band_.row(i).segment(k0 - i + p_, len).transpose();
   }

@@ -79,7 +79,58 @@ double pointMotionBound(const KinematicModel& model, const KinematicData& data, 
   return bound;
 }
 
+/// motionRates for one point: walks from the link to the root, growing the chain's length. A
+/// mimic joint adds to its leader's coordinate.
+void addPointRates(const KinematicModel& model, const KinematicData& data, int link,
+                   const Eigen::Vector3d& p, Eigen::VectorXd& rates) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double chain = 0;  // length of a path of fixed segments from the current joint to p
+  Eigen::Vector3d from = p;
+  for (int l = link; l > 0;) {
+    const int ji = jointOfChild(model, l);
+    if (ji < 0) break;
+    const KinematicJoint& j = model.joints()[ji];
+    l = j.parentLink;
+    chain += (from - data.jointOriginWorld[ji]).norm();
+    from = data.jointOriginWorld[ji];
+    if (j.qIndex < 0) continue;
+    const double multiplier = j.mimic >= 0 ? std::abs(j.multiplier) : 1.0;
+    double rate = 0;
+    switch (j.type) {
+      case JointType::Revolute:
+      case JointType::Continuous:
+        rate = chain;
+        break;
+      case JointType::Prismatic:
+        rate = 1.0;
+        // The joints further up see p up to the joint's stroke further away.
+        chain += multiplier * (model.upperLimits()[j.qIndex] - model.lowerLimits()[j.qIndex]);
+        break;
+      case JointType::Planar:
+        rates[j.qIndex] += 1.0;
+        rates[j.qIndex + 1] += 1.0;
+        rates[j.qIndex + 2] += chain;
+        chain = inf;
+        continue;
+      case JointType::Fixed:
+      case JointType::Floating:
+        continue;
+    }
+    rates[j.qIndex] += multiplier * rate;
+  }
+}
+
 }  // namespace
+
+Eigen::VectorXd motionRates(const KinematicModel& model, const KinematicData& data, int body) {
+  const CollisionBody& c = model.collisionBodies().at(body);
+  Eigen::VectorXd atA = Eigen::VectorXd::Zero(model.dof()), atB = atA;
+  const Eigen::Isometry3d& pose = data.linkPose[c.link];
+  addPointRates(model, data, c.link, pose * c.a, atA);
+  addPointRates(model, data, c.link, pose * c.b, atB);
+  // A point of the segment moves by an affine combination of its ends' motions.
+  return atA.cwiseMax(atB);
+}
 
 std::vector<ObjectInfo> collisionObjects(const Specs& specs, const std::vector<ObjectInfo>& world) {
   if (!specs.collision) return {};

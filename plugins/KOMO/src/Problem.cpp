@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "komo/StepCollisions.h"
+
 namespace relact::komo {
 
 namespace {
+
+/// A thin finger's radius: finer collision sampling than this would cost more than it saves.
+constexpr double kSmallestSampleSpacing = 0.01;
 
 /// Coefficients of the backward difference of `order`: q_t, q_{t-1}, q_{t-2}.
 constexpr double kDifference[3][3] = {{1, 0, 0}, {1, -1, 0}, {1, -2, 1}};
@@ -92,6 +97,14 @@ Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::Vecto
     CollisionPairs sorted = collisionPairs(m, start, obstacles, margin, specs.jointLimits);
     pairs = std::move(sorted.constrained);
     unmovable = std::move(sorted.unmovable);
+    const auto& bodies = m.collisionBodies();
+    bodyRates.setZero(n, static_cast<Eigen::Index>(bodies.size()));
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      bodyRates.col(static_cast<Eigen::Index>(b)) = motionRates(m, start, static_cast<int>(b));
+    sampleSpacing = HUGE_VAL;
+    for (const CollisionPair& pair : pairs)
+      sampleSpacing = std::min(sampleSpacing, std::max(kSmallestSampleSpacing, bodies[pair.body].radius));
+    if (pairs.empty()) sampleSpacing = 1.0;
   }
 }
 
@@ -101,10 +114,20 @@ Evaluator::Evaluator(const Problem& problem)
       q_(problem.n),
       distanceGradient_(problem.n),
       inequalityGradient_(problem.n),
+      from_(problem.n),
+      step_(problem.n),
       jacobian_(3, problem.n),
       blockHessian_(problem.n, problem.n),
-      blockGradient_(problem.n) {
+      blockGradient_(problem.n),
+      pairGradient_(2 * problem.n),
+      pairHessian_(2 * problem.n, 2 * problem.n),
+      collisions_(std::make_unique<StepCollisions>(problem)) {
   const int n = p_.n;
+  const Eigen::Index slots = static_cast<Eigen::Index>(p_.T) * p_.pairs.size();
+  lastDistance_.setConstant(slots, std::nan(""));
+  lastConfiguration_.setZero(n, slots);
+  measure_.assign(p_.pairs.size(), 1);
+  lowerBound_.setZero(static_cast<Eigen::Index>(p_.pairs.size()));
   constantHessian_.resize(p_.variables(), (p_.k + 1) * n - 1);
   for (const DifferenceTerm& d : p_.differences) {
     for (int s = 0; s <= d.order; ++s) {
@@ -117,6 +140,8 @@ Evaluator::Evaluator(const Problem& problem)
     }
   }
 }
+
+Evaluator::~Evaluator() = default;
 
 Evaluation Evaluator::makeEvaluation() const {
   Evaluation e;
@@ -141,7 +166,7 @@ void Evaluator::evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool de
     q_ = x.segment((t - 1) * p_.n, p_.n);
     data_.floatingBase = p_.floatingBase;
     p_.model.forwardKinematics(q_, data_);
-    addStep(t, m, derivatives, out);
+    addStep(t, x, m, derivatives, out);
   }
   out.merit += out.cost;
 }
@@ -165,7 +190,8 @@ void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evalu
   }
 }
 
-void Evaluator::addStep(int t, const Multipliers& m, bool derivatives, Evaluation& out) {
+void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
+                        Evaluation& out) {
   const KinematicModel& model = p_.model;
   if (derivatives) {
     blockHessian_.setZero();
@@ -188,15 +214,69 @@ void Evaluator::addStep(int t, const Multipliers& m, bool derivatives, Evaluatio
     inequalityGradient_[j] = -1.0;
     addInequality(p_.lower[j] - q_[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
   }
-  for (const CollisionPair& pair : p_.pairs) {
-    const double d = model.distance(data_, pair.body, p_.obstacles[pair.object], distanceGradient_);
-    inequalityGradient_ = -distanceGradient_;
-    addInequality(p_.margin - d, m.lambda[constraintIndex_], m.mu, derivatives, out);
-  }
+  if (!p_.pairs.empty()) addCollisions(t, x, m, derivatives, out);
   if (derivatives) {
     out.hessian.addDiagonalBlock((t - 1) * p_.n, blockHessian_);
     out.gradient.segment((t - 1) * p_.n, p_.n) += blockGradient_;
   }
+}
+
+void Evaluator::addCollisions(int t, const Eigen::VectorXd& x, const Multipliers& m,
+                              bool derivatives, Evaluation& out) {
+  const int n = p_.n;
+  const int pairs = static_cast<int>(p_.pairs.size());
+  from_ = t >= 2 ? x.segment((t - 2) * n, n) : p_.q0;
+  step_ = (q_ - from_).cwiseAbs();
+  const int first = constraintIndex_;
+  for (int i = 0; i < pairs; ++i) {
+    const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
+    measure_[i] = 1;
+    if (std::isnan(lastDistance_[slot])) continue;
+    // Every sample of the move is within |q_t - last| + |q_t - q_{t-1}| of the last one. A
+    // plain loop: Eigen's reductions of dynamic size cost more than the arithmetic at n = 7.
+    const double* rates = p_.bodyRates.col(p_.pairs[i].body).data();
+    const double* last = lastConfiguration_.col(slot).data();
+    double moved = 0;
+    for (int j = 0; j < n; ++j) moved += rates[j] * (std::abs(q_[j] - last[j]) + step_[j]);
+    lowerBound_[i] = lastDistance_[slot] - moved;
+    if (lowerBound_[i] > p_.margin + m.lambda[first + i] / m.mu) measure_[i] = 0;
+  }
+  collisions_->evaluate(from_, q_, data_, &measure_);
+  for (int i = 0; i < pairs; ++i) {
+    const double lambda = m.lambda[constraintIndex_];
+    if (!measure_[i]) {  // g <= margin - lowerBound < -lambda/mu: inactive, exactly as measured
+      addInequality(p_.margin - lowerBound_[i], lambda, m.mu, false, out);
+      continue;
+    }
+    const StepCollisions::PairDistance& r = collisions_->result(i);
+    const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
+    lastDistance_[slot] = r.distance;
+    lastConfiguration_.col(slot) = q_;
+    if (r.s < 1.0 && t >= 2) {
+      addCoupledInequality(t, p_.margin - r.distance, r.s, r.gradient, lambda, m.mu, derivatives,
+                           out);
+    } else {
+      inequalityGradient_ = -r.s * r.gradient;  // q_0 is fixed: only q_t moves the sample
+      addInequality(p_.margin - r.distance, lambda, m.mu, derivatives, out);
+    }
+  }
+}
+
+void Evaluator::addCoupledInequality(int t, double g, double s,
+                                     const Eigen::VectorXd& distanceGradient, double lambda,
+                                     double mu, bool derivatives, Evaluation& out) {
+  out.g[constraintIndex_++] = g;
+  out.maxViolation = std::max(out.maxViolation, g);
+  const double a = g + lambda / mu;
+  if (a <= 0) return;
+  out.merit += 0.5 * mu * a * a;
+  if (!derivatives) return;
+  const int n = p_.n;
+  pairGradient_.head(n) = -(1 - s) * distanceGradient;
+  pairGradient_.tail(n) = -s * distanceGradient;
+  pairHessian_.noalias() = 0.5 * mu * pairGradient_ * pairGradient_.transpose();
+  out.hessian.addDiagonalBlock((t - 2) * n, pairHessian_);
+  out.gradient.segment((t - 2) * n, 2 * n) += 0.5 * mu * a * pairGradient_;
 }
 
 void Evaluator::addInequality(double g, double lambda, double mu, bool derivatives,

@@ -4,6 +4,7 @@
 // steps t and s interact only when |t - s| <= k, so the half bandwidth is (k+1) n - 1 and a
 // factorisation costs O(N p^2) instead of O(N^3).
 #include <Eigen/Core>
+#include <vector>
 
 namespace relact::komo {
 
@@ -24,20 +25,27 @@ class BandedMatrix {
   void addDiagonalBlock(int offset, const Eigen::Ref<const Eigen::MatrixXd>& block);
   void addToDiagonal(double value);
   /// Copies the values (sizes must match) without allocating.
-  void assign(const BandedMatrix& other) { band_ = other.band_; }
+  void assign(const BandedMatrix& other) {
+    band_ = other.band_;
+    first_ = other.first_;
+    inverseDiagonal_ = other.inverseDiagonal_;
+  }
   /// y = A x
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   Eigen::MatrixXd toDense() const;
 
   /// Replaces the matrix by its Cholesky factor L (A = L L^T); false when not positive definite.
   bool factorize();
-  /// Solves L L^T x = b in place after factorize().
+  /// Solves L L^T x = b in place after factorize() (of this matrix or one assigned from it).
   void solveInPlace(Eigen::VectorXd& b) const;
 
  private:
   /// Row i holds columns i - p .. i: contiguous rows make the factorisation's dot products
   /// contiguous.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> band_;
+  /// Per row, its first nonzero column (set by factorize; the band's edge before).
+  std::vector<int> first_;
+  std::vector<double> inverseDiagonal_;  ///< 1 / L(i, i), set by factorize
   int size_ = 0;
   int p_ = 0;
 };

@@ -24,6 +24,13 @@ std::vector<ObjectInfo> collisionObjects(const Specs& specs, const std::vector<O
 double motionBound(const KinematicModel& model, const KinematicData& data, int body,
                    bool withinLimits);
 
+/// Per coordinate j of q, a bound on |dp/dq_j| for every point p of collision body `body` at
+/// every configuration: along any path in joint space the body moves at most
+/// sum_j rate[j] |dq_j|. From the joint chain as placed in `data`: a revolute joint's rate is the
+/// length of the chain from its origin to the point (which no joint motion changes), a
+/// prismatic joint's 1; infinite behind a prismatic or planar joint without limits.
+Eigen::VectorXd motionRates(const KinematicModel& model, const KinematicData& data, int body);
+
 struct CollisionPair {
   int body = -1;    ///< index into KinematicModel::collisionBodies()
   int object = -1;  ///< index into the problem's obstacles

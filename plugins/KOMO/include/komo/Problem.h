@@ -12,6 +12,7 @@
 #include <relact/KinematicModel.h>
 #include <relact/Shapes.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,11 @@ class Problem {
   std::vector<CollisionPair> pairs;
   /// Pairs left out because no motion can give them the margin (reported as warnings).
   std::vector<UnmovablePair> unmovable;
+  /// Column b: motionRates of collision body b (how fast joint motions move it at most).
+  Eigen::MatrixXd bodyRates;
+  /// Largest motion of a body between two collision samples of a step (StepCollisions): the
+  /// smallest radius of a constrained body, so that none passes through a thin wall unseen.
+  double sampleSpacing = 1.0;
   /// Where a floating-base robot's base stands (RobotState::basePose) while the plan runs.
   Eigen::Isometry3d floatingBase = Eigen::Isometry3d::Identity();
 
@@ -91,25 +97,45 @@ struct Evaluation {
   Eigen::VectorXd gradient;  ///< J^T phi (half the gradient)
 };
 
+class StepCollisions;
+
 /// Evaluates features and their Jacobians; allocation-free after construction.
 class Evaluator {
  public:
   explicit Evaluator(const Problem& problem);
+  ~Evaluator();
   Evaluation makeEvaluation() const;
   void evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool derivatives, Evaluation& out);
 
  private:
   void addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out);
-  void addStep(int t, const Multipliers& m, bool derivatives, Evaluation& out);
+  void addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
+               Evaluation& out);
+  void addCollisions(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
+                     Evaluation& out);
   void addInequality(double g, double lambda, double mu, bool derivatives, Evaluation& out);
+  /// A collision constraint whose worst sample lies between q_{t-1} and q_t: its gradient
+  /// couples the two steps.
+  void addCoupledInequality(int t, double g, double s, const Eigen::VectorXd& distanceGradient,
+                            double lambda, double mu, bool derivatives, Evaluation& out);
 
   const Problem& p_;
   BandedMatrix constantHessian_;  ///< the difference terms are linear: their J^T J is fixed
   KinematicData data_;
-  Eigen::VectorXd q_, distanceGradient_, inequalityGradient_;
+  Eigen::VectorXd q_, distanceGradient_, inequalityGradient_, from_, step_;
   Eigen::MatrixXd jacobian_, blockHessian_;
   Eigen::VectorXd blockGradient_;
+  Eigen::VectorXd pairGradient_;  ///< 2n: with respect to q_{t-1}, then q_t
+  Eigen::MatrixXd pairHessian_;
   int constraintIndex_ = 0;
+  std::unique_ptr<StepCollisions> collisions_;
+  /// Skipping pairs that cannot be active: per (step, pair) the last measured distance and the
+  /// q_t it was measured at. Distances change by at most bodyRates . |dq|, so a pair whose
+  /// lower bound stays beyond margin + lambda/mu adds nothing and needs no measurement.
+  Eigen::VectorXd lastDistance_;
+  Eigen::MatrixXd lastConfiguration_;
+  std::vector<char> measure_;  ///< per pair of the current step: 1 to measure
+  Eigen::VectorXd lowerBound_;  ///< per pair of the current step, when not measured
 };
 
 }  // namespace relact::komo
