@@ -1,4 +1,4 @@
-add_executable(test_komo test_komo.cpp ProblemChecksTests.cpp)
+add_executable(test_komo test_komo.cpp ProblemChecksTests.cpp CollisionSamplingTests.cpp)
 target_link_libraries(test_komo PRIVATE komo_core doctest::doctest)
 target_include_directories(test_komo PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
 target_compile_definitions(test_komo PRIVATE
