@@ -1,10 +1,15 @@
-# KOMO on the 7-DOF reach around the obstacle for several T, and IPOPT on the identical problem
-# when pkg-config finds it (Debian coinor-libipopt-dev).
+# KOMO on the shipped scenes (the kernel builds them from their YAML, through the SDK's test
+# harness) for several T, and IPOPT on the identical problem when pkg-config finds it (Debian
+# coinor-libipopt-dev).
+if(NOT TARGET relact::testing)
+  message(STATUS "bench/komo: no relact::testing (doctest missing), not built")
+  return()
+endif()
 add_executable(bench_komo bench_komo.cpp)
-target_link_libraries(bench_komo PRIVATE komo_core)
-target_include_directories(bench_komo PRIVATE ${PROJECT_SOURCE_DIR}/tests/kinematics)
+target_link_libraries(bench_komo PRIVATE komo_core relact::testing yaml-cpp)
 target_compile_definitions(bench_komo PRIVATE
-  KOMO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs/komo")
+  RELACT_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+  RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}")
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)

@@ -4,6 +4,8 @@
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
 
+#include "komo/StepCollisions.h"
+
 namespace relact::komo::bench {
 
 namespace {
@@ -27,9 +29,10 @@ class ReachNlp : public Ipopt::TNLP {
         eval_(objective_),
         e_(eval_.makeEvaluation()),
         data_(p.model.createData()),
-        q_(p.n),
-        grad_(p.n) {
+        collisions_(p),
+        q_(p.n) {
     none_.mu = 1.0;
+    data_.floatingBase = p.floatingBase;
     perStep_ = static_cast<int>(p.pairs.size());
   }
   IpoptOutcome outcome;
@@ -38,7 +41,8 @@ class ReachNlp : public Ipopt::TNLP {
                     IndexStyleEnum& style) override {
     n = p_.variables();
     m = p_.T * perStep_;
-    nnzJac = m * p_.n;
+    // Step 1's constraints depend on q_1 (q_0 is fixed), later ones on q_{t-1} and q_t.
+    nnzJac = perStep_ * p_.n + (p_.T - 1) * perStep_ * 2 * p_.n;
     nnzH = 0;
     for (int i = 0; i < n; ++i) nnzH += i - std::max(0, i - e_.hessian.bandwidth()) + 1;
     style = C_STYLE;
@@ -81,8 +85,8 @@ class ReachNlp : public Ipopt::TNLP {
                   Number* values) override {
     if (!values) {
       for (int c = 0, k = 0; c < m; ++c) {
-        const int t = c / perStep_;
-        for (int j = 0; j < p_.n; ++j, ++k) {
+        const int t = c / perStep_;  // 0-based: variables of q_{t+1} start at t n
+        for (int j = t == 0 ? 0 : -p_.n; j < p_.n; ++j, ++k) {
           iRow[k] = c;
           jCol[k] = t * p_.n + j;
         }
@@ -120,16 +124,26 @@ class ReachNlp : public Ipopt::TNLP {
   }
 
  private:
-  /// Distances (into g) or their gradients (into jac, n values per constraint).
+  /// Distances (into g) or their gradients (into jac), the same sampled constraint as KOMO's
+  /// (StepCollisions): the smallest distance over the samples of the move into each step.
   void distances(const Number* x, Number* g, Number* jac) {
+    const int n = p_.n;
+    Number* out = jac;
     for (int t = 0, c = 0; t < p_.T; ++t) {
-      q_ = Eigen::Map<const Eigen::VectorXd>(x + t * p_.n, p_.n);
+      q_ = Eigen::Map<const Eigen::VectorXd>(x + t * n, n);
+      from_ = t == 0 ? p_.q0 : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x + (t - 1) * n, n));
       p_.model.forwardKinematics(q_, data_);
-      for (const CollisionPair& pair : p_.pairs) {
-        const double d = p_.model.distance(data_, pair.body, p_.obstacles[pair.object], grad_);
-        if (g) g[c] = d;
-        if (jac) Eigen::Map<Eigen::VectorXd>(jac + c * p_.n, p_.n) = grad_;
-        ++c;
+      collisions_.evaluate(from_, q_, data_);
+      for (int i = 0; i < perStep_; ++i, ++c) {
+        const StepCollisions::PairDistance& r = collisions_.result(i);
+        if (g) g[c] = r.distance;
+        if (!jac) continue;
+        if (t > 0) {
+          Eigen::Map<Eigen::VectorXd>(out, n) = (1 - r.s) * r.gradient;
+          out += n;
+        }
+        Eigen::Map<Eigen::VectorXd>(out, n) = r.s * r.gradient;
+        out += n;
       }
     }
   }
@@ -140,7 +154,8 @@ class ReachNlp : public Ipopt::TNLP {
   Evaluation e_;
   Multipliers none_;
   KinematicData data_;
-  Eigen::VectorXd q_, grad_;
+  StepCollisions collisions_;
+  Eigen::VectorXd q_, from_;
   int perStep_ = 0;
 };
 

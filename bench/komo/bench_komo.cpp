@@ -1,28 +1,95 @@
-// KOMO on the 7-DOF reach around the obstacle (configs/komo/reach_objA.yaml, the scene of
-// SPEC §8) for T = 25, 50, 100, 200; IPOPT on the identical problem when built with it.
-//   bench_komo [runs]     prints a Markdown table; medians over `runs` (default 7)
+// KOMO on the scenes the project ships, built by the kernel from their YAML as a run builds them:
+// the reference experiment (configs/experiment/normal.yaml: the URDF arm with its base, table,
+// objA, obstacle) and, when the third-party robots folder is there, the meshed KUKA iiwa in the
+// same scene; the specs are configs/komo/reach_objA.yaml with T = 25, 50, 100, 200. IPOPT solves
+// the identical problem when built with it; KOMO and IPOPT runs alternate, the same number of
+// each, and every figure is a true median.
+//   bench_komo [runs] [reference]   prints Markdown tables; `runs` of each solver (default 7);
+//                                   `reference`: the reference scene only
+#include <relact/testing/Harness.h>
+#include <time.h>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
-#include "TestArms.h"
 #include "komo/Solver.h"
+#include "komo/StepCollisions.h"
 #ifdef KOMO_BENCH_IPOPT
 #include "IpoptReach.h"
 #endif
 
 using namespace relact;
 using namespace relact::komo;
+namespace fs = std::filesystem;
 
 namespace {
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
 }
 
-/// Objective f(x) and the largest violation (limits, margin - distance), computed from x alone.
+/// This thread's CPU time: what the solver costs, apart from the time other processes on the
+/// shared core take from it.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
+
+struct Scene {
+  std::string name;
+  std::string yaml;     ///< a scenario with only the world (and kernel settings)
+  std::string baseDir;  ///< where its relative paths start
+};
+
+/// The world of a scenario file, as a scenario of its own.
+Scene sceneOf(const std::string& name, const std::string& file) {
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << "world" << YAML::Value << YAML::LoadFile(file)["world"]
+      << YAML::EndMap;
+  return {name, out.c_str(), fs::path(file).parent_path().string()};
+}
+
+Scene meshedIiwa(const std::string& urdf) {
+  return {"meshed iiwa (third-party, STL meshes)",
+          "world:\n"
+          "  robot:\n"
+          "    urdf: " +
+              urdf +
+              "\n"
+              "    q0: [0, -0.4, 0, -2.0, 0, 1.6, 0.8]\n"
+              "    frames: { endeff: { link: lbr_iiwa_link_7, pos: [0, 0, 0.1] } }\n"
+              "  objects:\n"
+              "    - { name: table, shape: box, size: [0.8, 0.8, 0.05], pos: [0.7, 0, 0.0], "
+              "fixed: true }\n"
+              "    - { name: objA, shape: sphere, radius: 0.03, pos: [0.55, 0.25, 0.055] }\n"
+              "    - { name: obstacle, shape: box, size: [0.05, 0.3, 0.3], pos: [0.5, 0, 0.175], "
+              "fixed: true }\n",
+          ""};
+}
+
+/// Objective f(x), the largest violation of the sampled constraints (StepCollisions, as both
+/// solvers see them) and of the joint limits, and whether the targets are met: from x alone.
 struct Quality {
   double cost, violation, reachExcess;
 };
@@ -34,72 +101,103 @@ Quality assess(const Problem& p, const Eigen::VectorXd& x) {
   Evaluation e = ev.makeEvaluation();
   ev.evaluate(x, Multipliers{Eigen::VectorXd(), 1.0}, false, e);
   KinematicData d = p.model.createData();
-  Eigen::VectorXd g(p.n);
+  d.floatingBase = p.floatingBase;
+  StepCollisions collisions(p);
   double violation = 0;
   for (int t = 1; t <= p.T; ++t) {
     const Eigen::VectorXd q = p.configuration(x, t);
     for (int j : p.limitedJoints)
       violation = std::max({violation, q[j] - p.upper[j], p.lower[j] - q[j]});
     p.model.forwardKinematics(q, d);
-    for (const CollisionPair& pair : p.pairs)
-      violation = std::max(violation,
-                           p.margin - p.model.distance(d, pair.body, p.obstacles[pair.object], g));
+    collisions.evaluate(p.configuration(x, t - 1), q, d);
+    for (std::size_t i = 0; i < p.pairs.size(); ++i)
+      violation = std::max(violation, p.margin - collisions.result(static_cast<int>(i)).distance);
   }
   Eigen::MatrixXd traj(p.n, p.T + 1);
   for (int t = 0; t <= p.T; ++t) traj.col(t) = p.configuration(x, t);
   return {e.cost, violation, reachExcess(p, traj)};
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
-  const KinematicModel model = testarms::arm7();
-  Eigen::VectorXd q0(7);
-  q0 << 0, -0.4, 0, -2.0, 0, 1.6, 0.8;
-  const std::vector<ObjectInfo> scene = testarms::referenceScene();
-  std::printf("| T | KOMO ms | KOMO iters | KOMO cost | KOMO max viol | KOMO on target");
+void printHeader() {
+  std::printf("| T | KOMO ms (CPU) | KOMO ms (wall) | iters | cost | max viol | on target");
 #ifdef KOMO_BENCH_IPOPT
-  std::printf(" | IPOPT ms | IPOPT iters | IPOPT cost | IPOPT max viol | speed-up");
+  std::printf(" | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
 #endif
-  std::printf(" |\n|---|---|---|---|---|---");
+  std::printf(" |\n|---|---|---|---|---|---|---");
 #ifdef KOMO_BENCH_IPOPT
-  std::printf("|---|---|---|---|---");
+  std::printf("|---|---|---|---|---|---");
 #endif
   std::printf("|\n");
+}
+
+void benchmark(const Scene& scene, int runs) {
+  testing::HarnessOptions options;
+  options.baseDir = scene.baseDir;
+  testing::Harness h("kernel: { rate_hz: 100 }\n" + scene.yaml, {}, options);
+  Robot& robot = *h.world()->robot();
+  const KinematicModel& model = robot.model();
+  const RobotState start = robot.state();
+  std::vector<ObjectInfo> objects = h.world()->objects();
+  if (const auto floor = h.world()->floor()) objects.push_back(*floor);  // as the activity does
+  std::printf("\n### %s: %d joints, %zu collision bodies\n\n", scene.name.c_str(), model.dof(),
+              model.collisionBodies().size());
+  printHeader();
   for (int T : {25, 50, 100, 200}) {
-    Specs specs = loadSpecs(std::string(KOMO_CONFIG_DIR) + "/reach_objA.yaml");
+    Specs specs = loadSpecs(std::string(RELACT_CONFIGS_DIR) + "/komo/reach_objA.yaml");
     specs.T = T;
-    const Problem problem(specs, model, q0, scene);
-    std::vector<double> times;
+    const Problem problem(specs, model, start.q, objects, start.basePose);
+    std::vector<double> komoCpu, komoWall, ipoptCpu, ipoptWall;
     Result r;
-    for (int i = 0; i < runs; ++i) {
+#ifdef KOMO_BENCH_IPOPT
+    bench::IpoptOutcome ip;
+#endif
+    for (int i = 0; i < runs; ++i) {  // alternating, so both see the same load
+      double c = cpuSeconds(), w = wallSeconds();
       r = solve(problem, specs.solver);
-      times.push_back(1e3 * r.seconds);
+      komoCpu.push_back(1e3 * (cpuSeconds() - c));
+      komoWall.push_back(1e3 * (wallSeconds() - w));
+#ifdef KOMO_BENCH_IPOPT
+      c = cpuSeconds();
+      w = wallSeconds();
+      ip = bench::solveWithIpopt(problem, specs.solver.constraintTolerance);
+      ipoptCpu.push_back(1e3 * (cpuSeconds() - c));
+      ipoptWall.push_back(1e3 * (wallSeconds() - w));
+#endif
     }
     const Quality k = assess(problem, r.x);
-    const double komoMs = median(times);
-    std::printf("| %d | %.2f | %d | %.4f | %.1e | %s", T, komoMs, r.iterations, k.cost, k.violation,
-                k.reachExcess <= 0 ? "yes" : "no");
+    std::printf("| %d | %.2f | %.2f | %d | %.4f | %.1e | %s", T, median(komoCpu), median(komoWall),
+                r.iterations, k.cost, k.violation, k.reachExcess <= 0 ? "yes" : "no");
 #ifdef KOMO_BENCH_IPOPT
-    std::vector<double> ipoptTimes;
-    bench::IpoptOutcome ip;
-    for (int i = 0; i < std::max(1, runs / 2); ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      ip = bench::solveWithIpopt(problem, specs.solver.constraintTolerance);
-      ipoptTimes.push_back(
-          1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    const double ipoptMs = median(ipoptTimes);
     if (ip.x.size() == problem.variables()) {
       const Quality q = assess(problem, ip.x);
-      std::printf(" | %.2f | %d | %.4f | %.1e | %.1fx", ipoptMs, ip.iterations, q.cost, q.violation,
-                  ipoptMs / komoMs);
+      std::printf(" | %.2f | %.2f | %d | %.4f | %.1e | %.1fx", median(ipoptCpu), median(ipoptWall),
+                  ip.iterations, q.cost, q.violation, median(ipoptCpu) / median(komoCpu));
     } else {
-      std::printf(" | failed (%s) | | | |", ip.status.c_str());
+      std::printf(" | failed (%s) | | | | |", ip.status.c_str());
     }
 #endif
     std::printf(" |\n");
     std::fflush(stdout);
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
+  const bool referenceOnly = argc > 2 && std::string(argv[2]) == "reference";
+  std::printf("load average at the start: %s; %d runs of each solver, medians\n",
+              loadAverage().c_str(), runs);
+  benchmark(sceneOf("reference experiment (configs/experiment/normal.yaml, URDF arm7)",
+                    std::string(RELACT_CONFIGS_DIR) + "/experiment/normal.yaml"),
+            runs);
+  const std::string iiwa = std::string(RELACT_THIRD_PARTY_ROBOTS) + "/kuka_iiwa_meshes/model.urdf";
+  if (referenceOnly)
+    std::printf("\nmeshed iiwa not run (reference only)\n");
+  else if (fs::exists(iiwa))
+    benchmark(meshedIiwa(iiwa), runs);
+  else
+    std::printf("\nmeshed iiwa skipped: %s is absent (set RELACT_THIRD_PARTY_ROBOTS)\n",
+                iiwa.c_str());
+  std::printf("\nload average at the end: %s\n", loadAverage().c_str());
 }

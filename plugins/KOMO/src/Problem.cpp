@@ -127,6 +127,9 @@ Evaluator::Evaluator(const Problem& problem)
   lastDistance_.setConstant(slots, std::nan(""));
   lastConfiguration_.setZero(n, slots);
   measure_.assign(p_.pairs.size(), 1);
+  reachSteps_.assign(static_cast<std::size_t>(p_.T) + 1, 0);
+  for (const ReachTask& r : p_.reach)
+    for (int t = r.tBegin; t <= r.tEnd; ++t) reachSteps_[static_cast<std::size_t>(t)] = 1;
   lowerBound_.setZero(static_cast<Eigen::Index>(p_.pairs.size()));
   constantHessian_.resize(p_.variables(), (p_.k + 1) * n - 1);
   for (const DifferenceTerm& d : p_.differences) {
@@ -164,8 +167,12 @@ void Evaluator::evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool de
   constraintIndex_ = 0;
   for (int t = 1; t <= p_.T; ++t) {
     q_ = x.segment((t - 1) * p_.n, p_.n);
-    data_.floatingBase = p_.floatingBase;
-    p_.model.forwardKinematics(q_, data_);
+    // Kinematics only where a reach task or a collision pair needs it.
+    const bool measure = selectPairs(t, x, m);
+    if (measure || reachSteps_[t]) {
+      data_.floatingBase = p_.floatingBase;
+      p_.model.forwardKinematics(q_, data_);
+    }
     addStep(t, x, m, derivatives, out);
   }
   out.merit += out.cost;
@@ -221,17 +228,21 @@ void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, b
   }
 }
 
-void Evaluator::addCollisions(int t, const Eigen::VectorXd& x, const Multipliers& m,
-                              bool derivatives, Evaluation& out) {
+bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& m) {
   const int n = p_.n;
   const int pairs = static_cast<int>(p_.pairs.size());
+  if (pairs == 0) return false;
   from_ = t >= 2 ? x.segment((t - 2) * n, n) : p_.q0;
   step_ = (q_ - from_).cwiseAbs();
-  const int first = constraintIndex_;
+  const int first = (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
+  bool any = false;
   for (int i = 0; i < pairs; ++i) {
     const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
     measure_[i] = 1;
-    if (std::isnan(lastDistance_[slot])) continue;
+    if (std::isnan(lastDistance_[slot])) {
+      any = true;
+      continue;
+    }
     // Every sample of the move is within |q_t - last| + |q_t - q_{t-1}| of the last one. A
     // plain loop: Eigen's reductions of dynamic size cost more than the arithmetic at n = 7.
     const double* rates = p_.bodyRates.col(p_.pairs[i].body).data();
@@ -240,8 +251,16 @@ void Evaluator::addCollisions(int t, const Eigen::VectorXd& x, const Multipliers
     for (int j = 0; j < n; ++j) moved += rates[j] * (std::abs(q_[j] - last[j]) + step_[j]);
     lowerBound_[i] = lastDistance_[slot] - moved;
     if (lowerBound_[i] > p_.margin + m.lambda[first + i] / m.mu) measure_[i] = 0;
+    any = any || measure_[i];
   }
-  collisions_->evaluate(from_, q_, data_, &measure_);
+  return any;
+}
+
+void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& m,
+                              bool derivatives, Evaluation& out) {
+  const int pairs = static_cast<int>(p_.pairs.size());
+  if (std::find(measure_.begin(), measure_.end(), 1) != measure_.end())
+    collisions_->evaluate(from_, q_, data_, &measure_);
   for (int i = 0; i < pairs; ++i) {
     const double lambda = m.lambda[constraintIndex_];
     if (!measure_[i]) {  // g <= margin - lowerBound < -lambda/mu: inactive, exactly as measured

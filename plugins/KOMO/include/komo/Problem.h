@@ -111,6 +111,8 @@ class Evaluator {
   void addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out);
   void addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
                Evaluation& out);
+  /// Marks in measure_ the pairs of step t that can be active; true when there is one.
+  bool selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& m);
   void addCollisions(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
                      Evaluation& out);
   void addInequality(double g, double lambda, double mu, bool derivatives, Evaluation& out);
@@ -136,6 +138,7 @@ class Evaluator {
   Eigen::MatrixXd lastConfiguration_;
   std::vector<char> measure_;  ///< per pair of the current step: 1 to measure
   Eigen::VectorXd lowerBound_;  ///< per pair of the current step, when not measured
+  std::vector<char> reachSteps_;  ///< per step 0..T: 1 when a reach task needs kinematics
 };
 
 }  // namespace relact::komo
