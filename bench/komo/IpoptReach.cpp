@@ -131,7 +131,8 @@ class ReachNlp : public Ipopt::TNLP {
     Number* out = jac;
     for (int t = 0, c = 0; t < p_.T; ++t) {
       q_ = Eigen::Map<const Eigen::VectorXd>(x + t * n, n);
-      from_ = t == 0 ? p_.q0 : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x + (t - 1) * n, n));
+      from_ =
+          t == 0 ? p_.q0 : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x + (t - 1) * n, n));
       p_.model.forwardKinematics(q_, data_);
       collisions_.evaluate(from_, q_, data_);
       for (int i = 0; i < perStep_; ++i, ++c) {

@@ -140,9 +140,9 @@ std::vector<ObjectInfo> collisionObjects(const Specs& specs, const std::vector<O
   for (std::size_t i = 0; i < c.objects.size(); ++i) {
     const ObjectInfo* o = findObject(world, c.objects[i]);
     if (!o)
-      throw SpecsError(specs.file, c.line, "constraints.objects[" + std::to_string(i) + "]",
-                       "no world object '" + c.objects[i] + "' (objects: " + objectNames(world) +
-                           ")");
+      throw SpecsError(
+          specs.file, c.line, "constraints.objects[" + std::to_string(i) + "]",
+          "no world object '" + c.objects[i] + "' (objects: " + objectNames(world) + ")");
     out.push_back(*o);
   }
   return out;

@@ -103,7 +103,8 @@ Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::Vecto
       bodyRates.col(static_cast<Eigen::Index>(b)) = motionRates(m, start, static_cast<int>(b));
     sampleSpacing = HUGE_VAL;
     for (const CollisionPair& pair : pairs)
-      sampleSpacing = std::min(sampleSpacing, std::max(kSmallestSampleSpacing, bodies[pair.body].radius));
+      sampleSpacing =
+          std::min(sampleSpacing, std::max(kSmallestSampleSpacing, bodies[pair.body].radius));
     if (pairs.empty()) sampleSpacing = 1.0;
   }
 }
@@ -234,7 +235,8 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
   if (pairs == 0) return false;
   from_ = t >= 2 ? x.segment((t - 2) * n, n) : p_.q0;
   step_ = (q_ - from_).cwiseAbs();
-  const int first = (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
+  const int first =
+      (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
   bool any = false;
   for (int i = 0; i < pairs; ++i) {
     const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
@@ -256,8 +258,8 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
   return any;
 }
 
-void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& m,
-                              bool derivatives, Evaluation& out) {
+void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& m, bool derivatives,
+                              Evaluation& out) {
   const int pairs = static_cast<int>(p_.pairs.size());
   if (std::find(measure_.begin(), measure_.end(), 1) != measure_.end())
     collisions_->evaluate(from_, q_, data_, &measure_);

@@ -84,8 +84,8 @@ void unmovablePairs(const Problem& p, std::vector<std::string>& out) {
                                              : metres(u.distance) + " from '" + object + "'";
     out.push_back("'" + link + "' is " + where +
                   " at the start and no motion of the joints moves it more than " +
-                  metres(u.reach) + ", so it cannot keep the collision margin " +
-                  metres(p.margin) + ": that pair is left out of the collision constraint "
+                  metres(u.reach) + ", so it cannot keep the collision margin " + metres(p.margin) +
+                  ": that pair is left out of the collision constraint "
                   "(move the object or lower the margin)");
   }
 }
@@ -97,8 +97,7 @@ double pointDistance(const Eigen::Vector3d& p, const ObjectInfo& object) {
   // robot of one link placed at the point.
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   at.translation() = p;
-  const KinematicModel pointModel({"point"}, {}, {CollisionBody{0, {0, 0, 0}, {0, 0, 0}, 0.0}},
-                                  at);
+  const KinematicModel pointModel({"point"}, {}, {CollisionBody{0, {0, 0, 0}, {0, 0, 0}, 0.0}}, at);
   KinematicData data = pointModel.createData();
   pointModel.forwardKinematics(Eigen::VectorXd(), data);
   Eigen::VectorXd gradient(0);

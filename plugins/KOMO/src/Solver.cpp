@@ -1,10 +1,10 @@
 #include "komo/Solver.h"
 
-#include "komo/ProblemChecks.h"
-
 #include <chrono>
 #include <cmath>
 #include <sstream>
+
+#include "komo/ProblemChecks.h"
 
 namespace relact::komo {
 
@@ -208,8 +208,7 @@ double reachExcess(const Problem& p, const Eigen::MatrixXd& trajectory, std::str
 }
 
 std::string rejectionReason(const Problem& p, const SolverOptions& o, const Result& r) {
-  if (r.status == Status::NumericalFailure || r.status == Status::InfeasibleStart)
-    return r.message;
+  if (r.status == Status::NumericalFailure || r.status == Status::InfeasibleStart) return r.message;
   if (!r.trajectory.allFinite()) return "the trajectory contains NaN";
   std::ostringstream s;
   if (r.maxViolation > o.constraintTolerance) {

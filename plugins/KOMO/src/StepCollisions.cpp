@@ -40,8 +40,7 @@ void StepCollisions::evaluate(const Eigen::VectorXd& from, const Eigen::VectorXd
   measure(atTo, 1.0, which);
 }
 
-void StepCollisions::measure(const KinematicData& data, double s,
-                             const std::vector<char>* which) {
+void StepCollisions::measure(const KinematicData& data, double s, const std::vector<char>* which) {
   for (std::size_t i = 0; i < p_.pairs.size(); ++i) {
     if (which && !(*which)[i]) continue;
     const CollisionPair& pair = p_.pairs[i];

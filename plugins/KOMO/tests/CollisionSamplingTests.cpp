@@ -42,8 +42,8 @@ TEST_CASE("no plan passes through a 1 cm wall between two waypoints") {
   ObjectInfo& wall = scene[2];
   wall.name = "wall";
   wall.shape.size = Eigen::Vector3d(0.01, 0.16, 0.16);
-  wall.pose.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), after - before).toRotationMatrix();
+  wall.pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), after - before)
+                           .toRotationMatrix();
   wall.pose.translation() = (before + after) / 2;
   Specs specs = loadSpecs(std::string(KOMO_CONFIG_DIR) + "/reach_objA.yaml");
   specs.T = 4;

@@ -155,8 +155,9 @@ TEST_SUITE("messages") {
     CHECK(runKomo(h, specs) == "conv");
     const auto warnings = komoWarnings(h);
     REQUIRE(warnings.size() == 1);
-    CHECK(logged(warnings, "'link1' is 0.017 m from 'desk' at the start and no motion of the "
-                           "joints moves it more than 0.000 m"));
+    CHECK(logged(warnings,
+                 "'link1' is 0.017 m from 'desk' at the start and no motion of the "
+                 "joints moves it more than 0.000 m"));
     CHECK(logged(warnings, "left out of the collision constraint"));
   }
 }

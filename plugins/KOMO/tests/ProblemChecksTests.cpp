@@ -74,7 +74,8 @@ TEST_CASE("motionBound bounds how far a body moves over random configurations") 
     for (int i = 0; i < 300; ++i) {
       m.forwardKinematics(testarms::randomConfiguration(m, rng), moved);
       for (const Eigen::Vector3d& p : {c.a, c.b})
-        largest = std::max(largest, (moved.linkPose[c.link] * p - start.linkPose[c.link] * p).norm());
+        largest =
+            std::max(largest, (moved.linkPose[c.link] * p - start.linkPose[c.link] * p).norm());
     }
     INFO("body " << b << ": moved " << largest << ", bound " << bound);
     CHECK(largest <= bound + 1e-12);

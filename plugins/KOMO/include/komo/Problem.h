@@ -136,8 +136,8 @@ class Evaluator {
   /// lower bound stays beyond margin + lambda/mu adds nothing and needs no measurement.
   Eigen::VectorXd lastDistance_;
   Eigen::MatrixXd lastConfiguration_;
-  std::vector<char> measure_;  ///< per pair of the current step: 1 to measure
-  Eigen::VectorXd lowerBound_;  ///< per pair of the current step, when not measured
+  std::vector<char> measure_;     ///< per pair of the current step: 1 to measure
+  Eigen::VectorXd lowerBound_;    ///< per pair of the current step, when not measured
   std::vector<char> reachSteps_;  ///< per step 0..T: 1 when a reach task needs kinematics
 };
 
