@@ -5,7 +5,7 @@ add_library(komo_core STATIC
   src/BandedCholesky.cpp src/CollisionPairs.cpp src/Problem.cpp src/ProblemChecks.cpp src/Solver.cpp
   src/Specs.cpp src/StepCollisions.cpp src/TrajectoryFile.cpp)
 target_include_directories(komo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(komo_core PUBLIC relact::sdk yaml-cpp)
+target_link_libraries(komo_core PUBLIC relact::sdk)
 set_target_properties(komo_core PROPERTIES CXX_VISIBILITY_PRESET hidden
                                            VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(komo_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)

@@ -59,9 +59,11 @@ YAML_READERS = ("kernel/core/*", "kernel/relational/RuleParser.*", "kernel/world
 # Known crossings, each with why it is there. An entry that no longer matches anything fails
 # the check too, so that the list only shrinks: delete the entry when its include goes.
 EXCEPTIONS = {
-    ("plugins/KOMO/src/Specs.cpp", "yaml-cpp/yaml.h"):
-        "KOMO reads its spec files with yaml-cpp until it uses the SDK's config-file reader",
     ("plugins/KOMO/tests/KomoSolverTests.cpp", "TestArms.h"):
+        "the solver suite shares the SDK kinematics suite's arm fixtures (tests/kinematics)",
+    ("plugins/KOMO/tests/ProblemChecksTests.cpp", "TestArms.h"):
+        "the solver suite shares the SDK kinematics suite's arm fixtures (tests/kinematics)",
+    ("plugins/KOMO/tests/CollisionSamplingTests.cpp", "TestArms.h"):
         "the solver suite shares the SDK kinematics suite's arm fixtures (tests/kinematics)",
 }
 

@@ -135,8 +135,12 @@ Eigen::VectorXd motionRates(const KinematicModel& model, const KinematicData& da
 std::vector<ObjectInfo> collisionObjects(const Specs& specs, const std::vector<ObjectInfo>& world) {
   if (!specs.collision) return {};
   const CollisionConstraint& c = *specs.collision;
-  if (c.objects.empty()) return world;
   std::vector<ObjectInfo> out;
+  if (c.objects.empty()) {  // every object the world collides with; markers (collide: false) not
+    for (const ObjectInfo& o : world)
+      if (o.collide) out.push_back(o);
+    return out;
+  }
   for (std::size_t i = 0; i < c.objects.size(); ++i) {
     const ObjectInfo* o = findObject(world, c.objects[i]);
     if (!o)

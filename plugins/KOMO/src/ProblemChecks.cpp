@@ -38,7 +38,7 @@ void targetsInsideFixedObjects(const Problem& p, const std::vector<ObjectInfo>& 
                                std::vector<std::string>& out) {
   for (const ReachTask& r : p.reach) {
     for (const ObjectInfo& o : world) {
-      if (!o.fixed) continue;
+      if (!o.fixed || !o.collide) continue;
       const double d = pointDistance(r.target, o);
       if (d >= 0) continue;
       out.push_back("the target of reach " + r.description + " " + point(r.target) + " lies " +
