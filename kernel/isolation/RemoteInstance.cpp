@@ -48,10 +48,9 @@ Outcome RemoteInstance::lost(const char* what) const {
 }
 
 Outcome RemoteInstance::send(const WireWriter& command, const char* what, double timeout) {
-  std::string answer;
-  if (!process_->call(command, id_, label(what), timeout, &answer)) return lost(what);
+  WireReader in(nullptr, 0);
+  if (!process_->call(command, id_, {what, &fact_}, timeout, &in)) return lost(what);
   try {
-    WireReader in(answer.data(), answer.size());
     Outcome o = in.outcome();
     auto status = in.pod<std::uint8_t>();
     workerRunning_ = (status & kWorkerRunning) != 0;
@@ -78,24 +77,26 @@ Outcome RemoteInstance::configure(ActivityContext* context, const std::string& f
   }
 }
 
-void RemoteInstance::syncStatenum() {
+void RemoteInstance::writeStatenum(WireWriter& command) {
+  // Only a change: the activity may have set its own state since, which must not be undone.
   int kernelState = shadow_->statenum.load();
-  if (kernelState == forwardedStatenum_) return;
+  bool changed = kernelState != forwardedStatenum_;
   forwardedStatenum_ = kernelState;
-  WireWriter w = commandFor(WorkerCommand::SetStatenum, id_);
-  w.pod<std::int32_t>(kernelState);
-  send(w, "start", process_->limits().stepTimeout);
+  command.boolean(changed);
+  if (changed) command.pod<std::int32_t>(kernelState);
 }
 
 Outcome RemoteInstance::start() noexcept {
-  syncStatenum();
-  return send(commandFor(WorkerCommand::Start, id_), "start", process_->limits().stepTimeout);
+  WireWriter w = commandFor(WorkerCommand::Start, id_);
+  writeStatenum(w);
+  return send(w, "start", process_->limits().stepTimeout);
 }
 
 Outcome RemoteInstance::step(double dt) noexcept {
-  syncStatenum();
+  // code, id, dt and the state flag: 14 bytes, within std::string's own buffer (no allocation).
   WireWriter w = commandFor(WorkerCommand::Step, id_);
   w.pod(dt);
+  writeStatenum(w);
   return send(w, "step", process_->limits().stepTimeout);
 }
 
@@ -109,11 +110,10 @@ bool RemoteInstance::stopWorker(double timeoutSeconds) noexcept {
   if (!workerRunning_ || !process_->alive()) return true;
   WireWriter w = commandFor(WorkerCommand::StopWorker, id_);
   w.pod(timeoutSeconds);
-  std::string answer;
-  if (!process_->call(w, id_, label("stopWorker"), timeoutSeconds + process_->limits().stepTimeout,
-                      &answer))
+  WireReader in(nullptr, 0);
+  if (!process_->call(w, id_, {"stopWorker", &fact_},
+                      timeoutSeconds + process_->limits().stepTimeout, &in))
     return true;  // the child is gone, and its worker with it
-  WireReader in(answer.data(), answer.size());
   bool stopped = in.boolean();
   // Without a wait (a hot reload's request, asked again later) "not yet" is an answer.
   if (!stopped && timeoutSeconds <= 0) return false;
@@ -133,13 +133,12 @@ bool RemoteInstance::workerRunning() const noexcept {
   // A worker that has ended cannot start again by itself: ask the child only while it runs.
   if (!workerRunning_) return false;
   auto* self = const_cast<RemoteInstance*>(this);
-  std::string answer;
+  WireReader in(nullptr, 0);
   if (!self->process_->call(commandFor(WorkerCommand::WorkerRunning, id_), id_,
-                            label("workerRunning"), process_->limits().stepTimeout, &answer)) {
+                            {"workerRunning", &fact_}, process_->limits().stepTimeout, &in)) {
     self->workerRunning_ = false;
     return false;
   }
-  WireReader in(answer.data(), answer.size());
   auto status = in.pod<std::uint8_t>();
   self->workerRunning_ = (status & kWorkerRunning) != 0;
   self->workerFailed_ = (status & kWorkerFailed) != 0;

@@ -33,8 +33,9 @@ class RemoteInstance final : public ActivityInstance {
   /// reads an Outcome and the worker status from the answer.
   Outcome send(const WireWriter& command, const char* what, double timeout);
   Outcome lost(const char* what) const;
-  /// Hands the child the statenum the kernel wrote into the shadow, when it changed.
-  void syncStatenum();
+  /// Appends to a Start or Step command the statenum the kernel wrote into the shadow, when it
+  /// changed (a flag, then the value): the child sets it before the call, in the same round trip.
+  void writeStatenum(WireWriter& command);
   std::string label(const char* what) const;
 
   std::shared_ptr<WorkerProcess> process_;

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -54,14 +53,13 @@ WorkerProcess::WorkerProcess(const std::string& typeName, const std::string& plu
   hello.boolean(world_ != nullptr);
   hello.boolean(robot != nullptr);
   if (robot) hello.model(robot->model());
-  std::string answer;
+  WireReader in(nullptr, 0);
   // Loading the plugin (and, under sanitizers, the runtime) may take a while on a busy machine.
-  if (!call(hello, 0, "start", 30.0, &answer)) {
+  if (!call(hello, 0, {"start"}, 30.0, &in)) {
     std::optional<WorkerFault> f = fault();
     throw std::runtime_error("relact-worker for " + typeName + " " +
                              (f ? f->what : std::string("did not start")));
   }
-  WireReader in(answer.data(), answer.size());
   Outcome started = in.outcome();
   if (!started.ok) {
     kill("refused to start");
@@ -73,8 +71,8 @@ WorkerProcess::~WorkerProcess() {
   if (reap()) {
     WireWriter quit;
     quit.pod(WorkerCommand::Quit);
-    std::string ignored;
-    call(quit, 0, "quit", 1.0, &ignored);
+    WireReader ignored(nullptr, 0);
+    call(quit, 0, {"quit"}, 1.0, &ignored);
     for (int i = 0; i < 200 && reap(); ++i) usleep(1000);
     if (reap()) kill("quit");
   }
@@ -100,12 +98,14 @@ void WorkerProcess::spawn(const std::string& typeName) {
     throw std::runtime_error("cannot start " + limits_.executable + ": " + std::strerror(rc));
 }
 
-bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance,
-                         const std::string& during, double timeoutSeconds, std::string* answer) {
-  if (!reap()) return false;
+bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance, CallName during,
+                         double timeoutSeconds, WireReader* answer) {
+  // A child that died since the last call is found when this one is not answered: no waitpid
+  // on the way.
+  if (ended_.load(std::memory_order_acquire)) return false;
   ChannelSlot& slot = channel_.layout().command;
   if (command.bytes().size() > ChannelSlot::kCapacity) {
-    kill(during + ": a message of " + std::to_string(command.bytes().size()) +
+    kill(callName(during) + ": a message of " + std::to_string(command.bytes().size()) +
          " bytes does not fit the channel");
     return false;
   }
@@ -119,30 +119,34 @@ bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance,
   const std::uint32_t seq = slot.posted.load(std::memory_order_relaxed) + 1;
   slot.posted.store(seq, std::memory_order_release);
   futexWake(slot.posted);
-  const double deadline = wallNow() + timeoutSeconds;
+  double deadline = -1.0;  // read the clock only when the first wait slice has passed
   double nextMemoryCheck = 0.0;
-  while (true) {
-    std::uint32_t seen = slot.answered.load(std::memory_order_acquire);
-    if (seen == seq) break;
-    futexWaitChange(slot.answered, seen, kSpinMicros, 0.002);
+  while (slot.answered.load(std::memory_order_acquire) != seq) {
+    futexWaitChange(slot.answered, seq - 1, kSpinMicros, 0.002);
     if (slot.answered.load(std::memory_order_acquire) == seq) break;
     if (!reap()) return false;
     double now = wallNow();
+    if (deadline < 0) deadline = now + timeoutSeconds - 0.002;
     if (now >= nextMemoryCheck) {
       nextMemoryCheck = now + 0.005;
       if (overMemory()) return false;
     }
     if (now > deadline) {
-      kill(during.substr(0, during.find(' ')) + " did not return within " +
-           seconds(timeoutSeconds) + " s");
+      kill(std::string(during.what) + " did not return within " + seconds(timeoutSeconds) +
+           " s");
       return false;
     }
   }
-  answer->assign(slot.answer, slot.answerSize);
+  *answer = WireReader(slot.answer, slot.answerSize);
   std::lock_guard<std::mutex> lock(faultMutex_);
-  during_.clear();
+  during_ = {nullptr};
   duringInstance_ = 0;
   return true;
+}
+
+std::string WorkerProcess::callName(CallName name) {
+  if (!name.what) return {};
+  return name.of ? std::string(name.what) + " of " + *name.of : std::string(name.what);
 }
 
 bool WorkerProcess::alive() {
@@ -183,13 +187,14 @@ bool WorkerProcess::reap() {
   pid_t r = waitpid(pid_, &status, WNOHANG);
   if (r == 0) return true;
   reaped_ = true;
+  ended_.store(true, std::memory_order_release);
   if (r == pid_) recordExit(status);
   return false;
 }
 
 void WorkerProcess::recordExit(int status) {
   WorkerFault f;
-  f.during = during_;
+  f.during = callName(during_);
   f.instance = duringInstance_;
   if (!pendingKill_.empty()) {
     f.signal = "SIGKILL";
@@ -219,9 +224,18 @@ void WorkerProcess::kill(const std::string& what) {
 
 bool WorkerProcess::overMemory() {
   if (limits_.memoryMb <= 0) return false;
-  std::ifstream statm("/proc/" + std::to_string(pid_) + "/statm");
+  // Read without streams or allocations: the service thread does this every 10 ms.
+  char path[40];
+  std::snprintf(path, sizeof path, "/proc/%d/statm", static_cast<int>(pid_));
+  int fd = open(path, O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  char text[128];
+  ssize_t n = read(fd, text, sizeof text - 1);
+  close(fd);
+  if (n <= 0) return false;
+  text[n] = '\0';
   long pages = 0, resident = 0;
-  if (!(statm >> pages >> resident)) return false;
+  if (std::sscanf(text, "%ld %ld", &pages, &resident) != 2) return false;
   double mb = static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
   if (mb <= limits_.memoryMb) return false;
   kill("the worker process used " + std::to_string(static_cast<long>(mb)) +

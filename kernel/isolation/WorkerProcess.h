@@ -51,10 +51,17 @@ class WorkerProcess {
   WorkerProcess(const WorkerProcess&) = delete;
   WorkerProcess& operator=(const WorkerProcess&) = delete;
 
-  /// Sends a command and waits for its answer (kernel thread only). False when the child is
-  /// dead or was killed on the way (fault() says how); `during` names the call for that message.
-  bool call(const WireWriter& command, std::uint32_t instance, const std::string& during,
-            double timeoutSeconds, std::string* answer);
+  /// Names a call for the fault message: "step of (X a)". Both strings must outlive the call.
+  struct CallName {
+    const char* what;
+    const std::string* of = nullptr;
+  };
+  /// Sends a command and waits for its answer (kernel thread only); *answer reads it in place,
+  /// valid until the next call. False when the child is dead or was killed on the way (fault()
+  /// says how). Nothing is allocated and the only system calls are one futex wake and wait, so
+  /// that a tick pays little more than the two context switches.
+  bool call(const WireWriter& command, std::uint32_t instance, CallName during,
+            double timeoutSeconds, WireReader* answer);
   bool alive();
   std::optional<WorkerFault> fault() const;
   /// Kills the child (SIGKILL); `what` becomes the fault's description.
@@ -79,6 +86,7 @@ class WorkerProcess {
   bool reap();
   void kill(const std::string& what);
   bool overMemory();
+  static std::string callName(CallName name);
   void recordExit(int status);
 
   std::string pluginFile_;
@@ -88,9 +96,10 @@ class WorkerProcess {
   pid_t pid_ = -1;
   mutable std::mutex faultMutex_;  ///< guards pid reaping and fault_
   bool reaped_ = false;
+  std::atomic<bool> ended_{false};  ///< reaped_, readable without the lock
   std::optional<WorkerFault> fault_;
   std::string pendingKill_;  ///< why the kernel killed it, for the fault
-  std::string during_;       ///< the call in flight (kernel thread writes, under faultMutex_)
+  CallName during_{nullptr};  ///< the call in flight (kernel thread writes, under faultMutex_)
   std::uint32_t duringInstance_ = 0;
   mutable std::mutex contextsMutex_;
   std::map<std::uint32_t, ActivityContext*> contexts_;

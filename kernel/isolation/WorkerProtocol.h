@@ -1,7 +1,8 @@
 #pragma once
 // What the kernel asks a relact-worker (commands) and what the worker's activities ask the
 // kernel (requests). Every message starts with its code; an instance id follows where it names
-// one activity.
+// one activity. "statenum?" is a flag and, when it is set, the state the kernel set (RUNNING
+// after configure, ...) for the child to apply before the call.
 #include <cstdint>
 
 namespace relact::internal {
@@ -10,13 +11,12 @@ enum class WorkerCommand : std::uint8_t {
   Hello,          ///< world description (has world, has robot, the kinematic model)
   Create,         ///< id → Outcome
   Configure,      ///< id, fact, symbols, params → Outcome
-  Start,          ///< id → Outcome
-  Step,           ///< id, dt → Outcome
+  Start,          ///< id, statenum? → Outcome
+  Step,           ///< id, dt, statenum? → Outcome
   Interrupt,      ///< id, signum → Outcome
   StopWorker,     ///< id, timeout → bool
   WorkerRunning,  ///< id → bool
   Destroy,        ///< id → Outcome
-  SetStatenum,    ///< id, statenum: the state the kernel set (RUNNING after configure)
   Quit,
 };
 

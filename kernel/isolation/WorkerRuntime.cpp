@@ -210,6 +210,10 @@ void WorkerRuntime::status(const ActivityInstance* instance, WireWriter& out) {
   out.pod(s);
 }
 
+void WorkerRuntime::takeStatenum(WireReader& in, ActivityInstance& instance) {
+  if (in.boolean()) instance.activity().statenum = in.pod<std::int32_t>();
+}
+
 void WorkerRuntime::hello(WireReader& in, WireWriter& out) {
   bool hasWorld = in.boolean();
   bool hasRobot = in.boolean();
@@ -257,13 +261,17 @@ void WorkerRuntime::execute(WireReader& in, WireWriter& out) {
       break;
     }
     case WorkerCommand::Start:
+      takeStatenum(in, *instance);
       o = instance->start();
       break;
-    case WorkerCommand::Step:
+    case WorkerCommand::Step: {
+      auto dt = in.pod<double>();
+      takeStatenum(in, *instance);
       // A failed worker's activity is stepped no more, as in process (the kernel learns it
       // from this answer's status).
-      if (!instance->workerFailed()) o = instance->step(in.pod<double>());
+      if (!instance->workerFailed()) o = instance->step(dt);
       break;
+    }
     case WorkerCommand::Interrupt:
       o = instance->interrupt(in.pod<std::int32_t>());
       break;
@@ -273,9 +281,6 @@ void WorkerRuntime::execute(WireReader& in, WireWriter& out) {
     case WorkerCommand::WorkerRunning:
       status(instance, out);
       return;
-    case WorkerCommand::SetStatenum:
-      instance->activity().statenum = in.pod<std::int32_t>();
-      break;
     case WorkerCommand::Destroy:
       o = instance->destroy();
       hosted_.erase(it);

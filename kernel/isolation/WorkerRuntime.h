@@ -42,6 +42,8 @@ class WorkerRuntime {
   void execute(WireReader& in, WireWriter& out);
   void hello(WireReader& in, WireWriter& out);
   static void status(const ActivityInstance* instance, WireWriter& out);
+  /// The state the kernel set, when a Start or Step command carries one.
+  static void takeStatenum(WireReader& in, ActivityInstance& instance);
 
   SharedChannel channel_;
   RequestLine requests_;
