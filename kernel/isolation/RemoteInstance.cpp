@@ -93,11 +93,18 @@ Outcome RemoteInstance::start() noexcept {
 }
 
 Outcome RemoteInstance::step(double dt) noexcept {
-  // code, id, dt and the state flag: 14 bytes, within std::string's own buffer (no allocation).
-  WireWriter w = commandFor(WorkerCommand::Step, id_);
-  w.pod(dt);
-  writeStatenum(w);
-  return send(w, "step", process_->limits().stepTimeout);
+  try {
+    // One writer for every step: its buffer, once grown to hold a robot state, is reused.
+    stepCommand_.clear();
+    stepCommand_.pod(WorkerCommand::Step);
+    stepCommand_.pod(id_);
+    stepCommand_.pod(dt);
+    writeStatenum(stepCommand_);
+    process_->writeRobotState(stepCommand_);
+    return send(stepCommand_, "step", process_->limits().stepTimeout);
+  } catch (const std::exception& e) {
+    return {false, ERROR, label("step") + ": " + e.what()};
+  }
 }
 
 Outcome RemoteInstance::interrupt(int signum) noexcept {

@@ -45,6 +45,7 @@ class RemoteInstance final : public ActivityInstance {
   bool workerFailed_ = false;
   bool attached_ = false;
   int forwardedStatenum_ = CONFIGURE;
+  WireWriter stepCommand_;
   /// Only statenum is used: the kernel writes the state it sets here, as for a local activity.
   /// (Held by pointer: Activity's destructor may throw, this class's may not.)
   std::unique_ptr<Activity> shadow_ = std::make_unique<Activity>();

@@ -196,6 +196,19 @@ RobotState WireReader::robotState() {
   return s;
 }
 
+void WireReader::vectorInto(Eigen::VectorXd& v) {
+  auto n = pod<std::uint32_t>();
+  if (v.size() != static_cast<Eigen::Index>(n)) v.resize(n);
+  if (n) std::memcpy(v.data(), take(sizeof(double) * n), sizeof(double) * n);
+}
+
+void WireReader::robotStateInto(RobotState& state) {
+  state.time = pod<double>();
+  vectorInto(state.q);
+  vectorInto(state.qdot);
+  vectorInto(state.tau);
+}
+
 ObjectInfo WireReader::object() {
   ObjectInfo o;
   o.name = string();

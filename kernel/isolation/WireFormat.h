@@ -61,6 +61,8 @@ class WireReader {
   Params params();
   Outcome outcome();
   RobotState robotState();
+  /// The same into `state`, reusing its vectors' memory when the sizes match.
+  void robotStateInto(RobotState& state);
   ObjectInfo object();
   std::vector<ObjectInfo> objects();
   std::vector<ContactInfo> contacts();
@@ -68,6 +70,7 @@ class WireReader {
 
  private:
   const char* take(std::size_t n);
+  void vectorInto(Eigen::VectorXd& v);
   const char* data_;
   std::size_t size_;
   std::size_t at_ = 0;

@@ -149,6 +149,24 @@ std::string WorkerProcess::callName(CallName name) {
   return name.of ? std::string(name.what) + " of " + *name.of : std::string(name.what);
 }
 
+void WorkerProcess::writeRobotState(WireWriter& command) {
+  Robot* robot = world_ ? world_->robot() : nullptr;
+  if (!robot) {
+    command.pod(kNoRobot);
+    return;
+  }
+  // The robot's state changes with the world's time only (the simulation advances between
+  // ticks): once per tick per child, not once per step.
+  double t = world_->time();
+  if (t == robotSentAt_) {
+    command.pod(kRobotUnchanged);
+    return;
+  }
+  robotSentAt_ = t;
+  command.pod(kRobotState);
+  command.robotState(robot->state());
+}
+
 bool WorkerProcess::alive() {
   return reap();
 }

@@ -64,6 +64,9 @@ class WorkerProcess {
             double timeoutSeconds, WireReader* answer);
   bool alive();
   std::optional<WorkerFault> fault() const;
+  /// Ends a Step command with the robot's state when the world has moved since this child got
+  /// it last (a RobotSync code, then the state). Kernel thread only.
+  void writeRobotState(WireWriter& command);
   /// Kills the child (SIGKILL); `what` becomes the fault's description.
   void terminate(const std::string& what) { kill(what); }
 
@@ -101,6 +104,7 @@ class WorkerProcess {
   std::string pendingKill_;  ///< why the kernel killed it, for the fault
   CallName during_{nullptr};  ///< the call in flight (kernel thread writes, under faultMutex_)
   std::uint32_t duringInstance_ = 0;
+  double robotSentAt_ = -1.0;  ///< the world time of the robot state the child has, kernel thread
   mutable std::mutex contextsMutex_;
   std::map<std::uint32_t, ActivityContext*> contexts_;
   std::uint32_t nextId_ = 1;

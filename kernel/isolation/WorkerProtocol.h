@@ -12,7 +12,7 @@ enum class WorkerCommand : std::uint8_t {
   Create,         ///< id → Outcome
   Configure,      ///< id, fact, symbols, params → Outcome
   Start,          ///< id, statenum? → Outcome
-  Step,           ///< id, dt, statenum? → Outcome
+  Step,           ///< id, dt, statenum?, RobotSync → Outcome
   Interrupt,      ///< id, signum → Outcome
   StopWorker,     ///< id, timeout → bool
   WorkerRunning,  ///< id → bool
@@ -23,6 +23,14 @@ enum class WorkerCommand : std::uint8_t {
 /// Every answer to Create/Configure/Start/Step/Interrupt/Destroy ends with the instance's
 /// worker status, so the kernel need not ask for it.
 enum WorkerStatus : std::uint8_t { kWorkerRunning = 1, kWorkerFailed = 2 };
+
+/// What a Step command says of the robot's state, so that a step reading it (Control,
+/// runTrajectory) needs no request of its own: the world moves only between ticks.
+enum RobotSync : std::uint8_t {
+  kRobotUnchanged = 0,  ///< the state this child got last is still the world's
+  kRobotState = 1,      ///< a RobotState follows
+  kNoRobot = 2,         ///< no robot, or no state to give
+};
 
 enum class WorkerRequest : std::uint8_t {
   ApplyFact,     ///< id, text → error

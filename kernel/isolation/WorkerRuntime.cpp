@@ -20,33 +20,53 @@ WireWriter requestFor(WorkerRequest code, std::uint32_t id) {
   return w;
 }
 
-class ProxyRobot final : public Robot {
- public:
-  ProxyRobot(RequestLine& line, KinematicModel model) : line_(line), model_(std::move(model)) {}
-  int dof() const override { return model_.dof(); }
-  const KinematicModel& model() const override { return model_; }
-  RobotState state() const override {
-    std::string a = line_.ask(requestFor(WorkerRequest::RobotState));
-    WireReader in(a.data(), a.size());
-    return in.robotState();
-  }
-  void setReference(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) override {
-    WireWriter w = requestFor(WorkerRequest::SetReference);
-    w.vector(q);
-    w.vector(qdot);
-    line_.ask(w);
-  }
-  std::pair<Eigen::VectorXd, Eigen::VectorXd> reference() const override {
-    std::string a = line_.ask(requestFor(WorkerRequest::Reference));
-    WireReader in(a.data(), a.size());
-    Eigen::VectorXd q = in.vector();
-    return {q, in.vector()};
-  }
+}  // namespace
 
- private:
-  RequestLine& line_;
-  KinematicModel model_;
-};
+ProxyRobot::ProxyRobot(RequestLine& line, KinematicModel model)
+    : line_(line), model_(std::move(model)), mainThread_(std::this_thread::get_id()) {}
+
+RobotState ProxyRobot::state() const {
+  // The main thread runs the kernel's commands: within a step, the state the step command
+  // brought is the world's. Worker threads run between ticks too, and ask.
+  if (stepState_ && std::this_thread::get_id() == mainThread_) return cached_;
+  std::string a = line_.ask(requestFor(WorkerRequest::RobotState));
+  WireReader in(a.data(), a.size());
+  return in.robotState();
+}
+
+void ProxyRobot::setReference(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+  WireWriter w = requestFor(WorkerRequest::SetReference);
+  w.vector(q);
+  w.vector(qdot);
+  line_.ask(w);
+}
+
+std::pair<Eigen::VectorXd, Eigen::VectorXd> ProxyRobot::reference() const {
+  std::string a = line_.ask(requestFor(WorkerRequest::Reference));
+  WireReader in(a.data(), a.size());
+  Eigen::VectorXd q = in.vector();
+  return {q, in.vector()};
+}
+
+void ProxyRobot::beginCommand(WorkerCommand command, WireReader* in) {
+  if (command != WorkerCommand::Step) {
+    // configure, interrupt handlers, destructors: the world may have moved since the last step.
+    stepState_ = false;
+    return;
+  }
+  switch (in->pod<RobotSync>()) {
+    case kRobotState:
+      in->robotStateInto(cached_);
+      stepState_ = true;
+      break;
+    case kRobotUnchanged:
+      break;  // what the last step brought, if nothing came between
+    default:
+      stepState_ = false;
+  }
+}
+
+namespace {
 
 class ProxyWorld final : public World {
  public:
@@ -162,6 +182,7 @@ std::string RequestLine::ask(const WireWriter& request) {
   futexWake(slot_.posted);
   while (slot_.answered.load(std::memory_order_acquire) != seq) {
     futexWaitChange(slot_.answered, seq - 1, 30.0, 0.05);
+    if (slot_.answered.load(std::memory_order_acquire) == seq) break;
     if (getppid() != parentPid_) throw ActivityException("relact-worker: the kernel is gone");
   }
   return std::string(slot_.answer, slot_.answerSize);
@@ -214,12 +235,20 @@ void WorkerRuntime::takeStatenum(WireReader& in, ActivityInstance& instance) {
   if (in.boolean()) instance.activity().statenum = in.pod<std::int32_t>();
 }
 
+struct WorkerRuntime::StepFields {
+  double dt = 0.0;
+  std::optional<std::int32_t> statenum;
+};
+
 void WorkerRuntime::hello(WireReader& in, WireWriter& out) {
   bool hasWorld = in.boolean();
   bool hasRobot = in.boolean();
   std::optional<KinematicModel> model;
   if (hasRobot) model.emplace(in.model());
-  if (hasWorld) world_ = std::make_unique<ProxyWorld>(requests_, std::move(model));
+  if (hasWorld) {
+    world_ = std::make_unique<ProxyWorld>(requests_, std::move(model));
+    robot_ = static_cast<ProxyRobot*>(world_->robot());
+  }
   if (factory_)
     out.outcome({});
   else
@@ -234,6 +263,18 @@ void WorkerRuntime::execute(WireReader& in, WireWriter& out) {
     return;
   }
   auto id = in.pod<std::uint32_t>();
+  StepFields step;
+  if (command == WorkerCommand::Step) {
+    // Read in full before the instance is looked up: the robot's state must be taken even when
+    // the instance is gone, or a later step would read a stale one.
+    step.dt = in.pod<double>();
+    if (in.boolean()) step.statenum = in.pod<std::int32_t>();
+  }
+  if (robot_) {
+    robot_->beginCommand(command, &in);
+  } else if (command == WorkerCommand::Step) {
+    in.pod<RobotSync>();
+  }
   if (command == WorkerCommand::Create) {
     auto hosted = std::make_unique<Hosted>();
     Outcome o;
@@ -264,14 +305,12 @@ void WorkerRuntime::execute(WireReader& in, WireWriter& out) {
       takeStatenum(in, *instance);
       o = instance->start();
       break;
-    case WorkerCommand::Step: {
-      auto dt = in.pod<double>();
-      takeStatenum(in, *instance);
+    case WorkerCommand::Step:
+      if (step.statenum) instance->activity().statenum = *step.statenum;
       // A failed worker's activity is stepped no more, as in process (the kernel learns it
       // from this answer's status).
-      if (!instance->workerFailed()) o = instance->step(dt);
+      if (!instance->workerFailed()) o = instance->step(step.dt);
       break;
-    }
     case WorkerCommand::Interrupt:
       o = instance->interrupt(in.pod<std::int32_t>());
       break;

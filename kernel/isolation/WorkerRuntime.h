@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "isolation/SharedChannel.h"
 #include "isolation/WireFormat.h"
@@ -27,6 +28,30 @@ class RequestLine {
   std::mutex mutex_;
 };
 
+enum class WorkerCommand : std::uint8_t;
+
+/// The child's Robot: requests to the kernel, but within a step the robot's state that came
+/// with the step command (the main thread only).
+class ProxyRobot final : public Robot {
+ public:
+  ProxyRobot(RequestLine& line, KinematicModel model);
+  int dof() const override { return model_.dof(); }
+  const KinematicModel& model() const override { return model_; }
+  RobotState state() const override;
+  void setReference(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) override;
+  std::pair<Eigen::VectorXd, Eigen::VectorXd> reference() const override;
+  /// Main thread, before each command: a step's RobotSync is read from `in`; any other command
+  /// forgets the state (the world may have moved since).
+  void beginCommand(WorkerCommand command, WireReader* in);
+
+ private:
+  RequestLine& line_;
+  KinematicModel model_;
+  std::thread::id mainThread_;
+  bool stepState_ = false;  ///< cached_ is the world's now (main thread only)
+  RobotState cached_;
+};
+
 class WorkerRuntime {
  public:
   /// factory is null when the plugin could not be loaded; loadError then says why, and the
@@ -39,6 +64,7 @@ class WorkerRuntime {
 
  private:
   struct Hosted;
+  struct StepFields;
   void execute(WireReader& in, WireWriter& out);
   void hello(WireReader& in, WireWriter& out);
   static void status(const ActivityInstance* instance, WireWriter& out);
@@ -50,6 +76,7 @@ class WorkerRuntime {
   const ActivityFactory* factory_;
   std::string loadError_;
   std::unique_ptr<World> world_;
+  ProxyRobot* robot_ = nullptr;  ///< world_'s robot, when it has one
   std::map<std::uint32_t, std::unique_ptr<Hosted>> hosted_;
   bool quit_ = false;
 };
