@@ -85,8 +85,9 @@ int runCommand(const CommandLine& cl) {
     options.emergencyExit = [&cl, &running] {
       if (cl.has("final-state")) writeFinalState(cl.value("final-state"), running->facts());
       std::fflush(stdout);
-      std::fprintf(stderr, "relact: interrupted: interrupted twice while a plugin was stuck\n");
-      std::_Exit(kExitInterrupted);
+      // The watchdog's second Ctrl+C (exit 130), or a fatal signal in process (128 + signal).
+      std::fprintf(stderr, "relact: %s\n", emergencyExitReason().message.c_str());
+      std::_Exit(emergencyExitReason().exitCode);
     };
     Kernel kernel(options);
     running = &kernel;

@@ -3,6 +3,7 @@
 // plugin's code.
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 #include "core/Kernel.h"
 
@@ -35,6 +36,35 @@ void Kernel::startWatchdog() {
                             [this](const std::string& stuckIn, double seconds) {
                               takeOverStuckRun(stuckIn, seconds);
                             });
+  watchdog_.guardFatalSignals([this](int signum, bool onKernelThread) {
+    // In a signal handler, best effort (FatalSignalGuard): the activity that was being called
+    // gets its error fact, the events and the final state are written, and the user learns
+    // which type to isolate.
+    std::string who, what;
+    bool inPlugin = onKernelThread && watchdog_.inPlugin(&who, &what);
+    std::string signal = signalName(signum) + " (" + strsignal(signum) + ")";
+    std::string line;
+    if (inPlugin) {
+      std::string type = who.substr(1, who.find_first_of(" )") - 1);
+      line = signal + " in " + what + " of " + who +
+             ": the run ended; to survive this, run the type in its own process: --isolate " +
+             type;
+      auto host = hosts_.find(who);
+      if (host != hosts_.end())
+        host->second->markError(signal + " in " + what + " ended the kernel's process (isolate " +
+                                type + " to survive it)");
+    } else {
+      line = signal + (onKernelThread ? " in the kernel's own code" : " on an activity's thread") +
+             ": the run ended; --isolate-all runs every activity in its own process";
+    }
+    for (const StateChange& change : state_.takeChanges()) {
+      FactEvent event{time_.load(), change.op, change.fact.text()};
+      for (const FactListener& listener : listeners_) listener(event);
+    }
+    emergencyExitReason() = {line, 128 + signum};
+    options_.emergencyExit();
+    std::_Exit(128 + signum);
+  });
 }
 
 void Kernel::takeOverStuckRun(const std::string& stuckIn, double seconds) {

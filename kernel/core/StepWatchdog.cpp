@@ -65,6 +65,17 @@ void StepWatchdog::report(const std::string& who, const char* what, double secon
   o.suppressed = 0;
 }
 
+void StepWatchdog::guardFatalSignals(FatalSignalGuard::Handler onFatal) {
+  if (!fatalSignals_) fatalSignals_ = std::make_unique<FatalSignalGuard>(std::move(onFatal));
+}
+
+bool StepWatchdog::inPlugin(std::string* who, std::string* what) const {
+  if (phase_.load(std::memory_order_acquire) != InPlugin || !who_) return false;
+  *who = *who_;
+  *what = what_;
+  return true;
+}
+
 void StepWatchdog::guardInterrupts(std::function<std::uint64_t()> received,
                                    std::function<int()> pending,
                                    std::function<void(const std::string&, double)> takeOver) {

@@ -6,11 +6,13 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 
 #include "core/Logger.h"
+#include "isolation/FatalSignalGuard.h"
 
 namespace relact::internal {
 
@@ -44,6 +46,13 @@ class StepWatchdog {
     StepWatchdog* w_;
   };
 
+  /// Kernel thread: while this watchdog lives, a fatal signal in the process calls `onFatal`
+  /// (FatalSignalGuard), which must end the process. Once; later calls do nothing.
+  void guardFatalSignals(FatalSignalGuard::Handler onFatal);
+  /// For a fatal signal's message: the call into plugin code the kernel thread is in (its
+  /// activity's key and "activitySpinnerStep", ...); false when it is in the kernel's own code.
+  bool inPlugin(std::string* who, std::string* what) const;
+
   /// Starts the watchdog thread. `received` counts every interrupt ever requested
   /// (async-signal-safe to bump), `pending` those the kernel thread has not handled yet;
   /// `takeOver` runs on the watchdog thread when a second interrupt within 2 s finds the kernel
@@ -76,6 +85,7 @@ class StepWatchdog {
   std::function<void(const std::string&, double)> takeOver_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
+  std::unique_ptr<FatalSignalGuard> fatalSignals_;
 };
 
 }  // namespace relact::internal

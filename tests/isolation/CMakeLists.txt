@@ -4,6 +4,7 @@ relact_add_activity(Faulty SOURCES faulty/Faulty.cpp
   OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins/faulty NO_INSTALL)
 
 add_executable(isolation_tests IsolationTests.cpp IsolatedRunTests.cpp WatchdogTests.cpp
+  FatalSignalTests.cpp
   ../kernel/Subprocess.cpp)
 target_include_directories(isolation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/kernel)
 target_link_libraries(isolation_tests PRIVATE relact::testing doctest::doctest)
