@@ -1,7 +1,10 @@
 // The cost of isolation, side by side in one run: per-tick cost of 1 and of 20 trivial (Noop)
 // activities in process and in a relact-worker at 100 Hz (10 ms between ticks, so the worker
-// sleeps between them as in a realtime run), a worker's start, and a crash's way to its fact.
+// sleeps between them as in a realtime run), the floor under that (a bare futex round trip to a
+// forked process), a worker's start, and a crash's way to its fact.
 // Usage: isolation_bench [--repeats N]
+#include <sys/mman.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "core/Kernel.h"
+#include "isolation/SharedChannel.h"
 
 using namespace relact::internal;
 
@@ -55,6 +59,42 @@ double tickMicros(bool isolated, int activities, int ticks) {
     k->tick();
     samples.push_back((now() - start) * 1e6);
   }
+  return median(samples);
+}
+
+/// The floor under any worker process: median microseconds of a bare futex round trip to a
+/// forked child (no kernel, no plugin, no message), 10 ms apart like the ticks.
+double bareRoundTripMicros(int trips) {
+  struct Words {
+    std::atomic<std::uint32_t> posted{0};
+    alignas(64) std::atomic<std::uint32_t> answered{0};
+  };
+  void* memory = mmap(nullptr, sizeof(Words), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
+                      -1, 0);
+  auto* words = new (memory) Words();
+  pid_t child = fork();
+  if (child == 0) {
+    for (std::uint32_t done = 0; done != 0xffffffffu;) {
+      futexWaitChange(words->posted, done, 0, 1.0);
+      done = words->posted.load();
+      words->answered.store(done);
+      futexWake(words->answered);
+    }
+    _exit(0);
+  }
+  std::vector<double> samples;
+  for (std::uint32_t i = 1; i <= static_cast<std::uint32_t>(trips); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    double start = now();
+    words->posted.store(i);
+    futexWake(words->posted);
+    while (words->answered.load() != i) futexWaitChange(words->answered, i - 1, 0, 1.0);
+    samples.push_back((now() - start) * 1e6);
+  }
+  words->posted.store(0xffffffffu);
+  futexWake(words->posted);
+  waitpid(child, nullptr, 0);
+  munmap(memory, sizeof(Words));
   return median(samples);
 }
 
@@ -120,6 +160,10 @@ int main(int argc, char** argv) {
     if (n > 0) std::printf("  -> %.1f us per isolated activity per tick", (b - a) / n);
     std::printf("\n");
   }
+  std::vector<double> bare;
+  for (int r = 0; r < repeats; ++r) bare.push_back(bareRoundTripMicros(ticks));
+  std::printf("  the floor: a bare futex round trip to a forked process, 10 ms apart: %.1f us\n",
+              median(bare));
   std::vector<double> startLocal, startIsolated;
   for (int r = 0; r < repeats; ++r) {
     startLocal.push_back(startMillis(false));

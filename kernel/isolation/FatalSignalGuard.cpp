@@ -43,7 +43,9 @@ FatalSignalGuard::FatalSignalGuard(Handler handler)
 FatalSignalGuard::~FatalSignalGuard() {
   for (int s : kSignals) sigaction(s, &g_previous[s], nullptr);
   g_guard = nullptr;
-  if (altStack_) {
+  // The alternate stack belongs to the thread that made the guard; from another one it is
+  // left (and leaked) rather than freed under that thread.
+  if (altStack_ && pthread_equal(pthread_self(), thread_)) {
     stack_t off{};
     off.ss_flags = SS_DISABLE;
     sigaltstack(&off, nullptr);

@@ -16,6 +16,9 @@ struct ChannelSlot {
   static constexpr std::size_t kCapacity = 4u << 20;
   alignas(64) std::atomic<std::uint32_t> posted{0};
   alignas(64) std::atomic<std::uint32_t> answered{0};
+  /// Set to `posted` by the other side when it takes the message up (no wake-up): a child that
+  /// dies before that did not die in that call.
+  std::atomic<std::uint32_t> received{0};
   std::uint32_t messageSize = 0;
   std::uint32_t answerSize = 0;
   char message[kCapacity];

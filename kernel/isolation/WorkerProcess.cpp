@@ -212,8 +212,13 @@ bool WorkerProcess::reap() {
 
 void WorkerProcess::recordExit(int status) {
   WorkerFault f;
-  f.during = callName(during_);
-  f.instance = duringInstance_;
+  // A child that died between calls (a worker thread's crash) and is found only by the call
+  // after: that call never reached it, and is not named.
+  const ChannelSlot& slot = channel_.layout().command;
+  bool reached = slot.received.load(std::memory_order_acquire) ==
+                 slot.posted.load(std::memory_order_acquire);
+  f.during = reached ? callName(during_) : std::string();
+  f.instance = reached ? duringInstance_ : 0;
   if (!pendingKill_.empty()) {
     f.signal = "SIGKILL";
     f.what = pendingKill_;

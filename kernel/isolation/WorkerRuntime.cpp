@@ -212,6 +212,7 @@ int WorkerRuntime::run() {
     futexWaitChange(slot.posted, done, 50.0, 0.05);
     std::uint32_t posted = slot.posted.load(std::memory_order_acquire);
     if (posted == done) continue;
+    slot.received.store(posted, std::memory_order_release);
     out.clear();
     WireReader in(slot.message, slot.messageSize);
     execute(in, out);
