@@ -69,8 +69,8 @@ double bareRoundTripMicros(int trips) {
     std::atomic<std::uint32_t> posted{0};
     alignas(64) std::atomic<std::uint32_t> answered{0};
   };
-  void* memory = mmap(nullptr, sizeof(Words), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
-                      -1, 0);
+  void* memory =
+      mmap(nullptr, sizeof(Words), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   auto* words = new (memory) Words();
   pid_t child = fork();
   if (child == 0) {

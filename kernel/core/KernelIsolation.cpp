@@ -47,8 +47,7 @@ void Kernel::startWatchdog() {
     if (inPlugin) {
       std::string type = who.substr(1, who.find_first_of(" )") - 1);
       line = signal + " in " + what + " of " + who +
-             ": the run ended; to survive this, run the type in its own process: --isolate " +
-             type;
+             ": the run ended; to survive this, run the type in its own process: --isolate " + type;
       auto host = hosts_.find(who);
       if (host != hosts_.end())
         host->second->markError(signal + " in " + what + " ended the kernel's process (isolate " +

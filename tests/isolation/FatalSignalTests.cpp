@@ -18,8 +18,8 @@ TEST_CASE("In process: a segfault, abort or SIGFPE in a step writes the final st
     const char* signal;
     int exitCode;
   };
-  for (Case c : {Case{"segv", "SIGSEGV", 139}, Case{"abort", "SIGABRT", 134},
-                 Case{"fpe", "SIGFPE", 136}}) {
+  for (Case c :
+       {Case{"segv", "SIGSEGV", 139}, Case{"abort", "SIGABRT", 134}, Case{"fpe", "SIGFPE", 136}}) {
     CAPTURE(c.fault);
     fs::path dir = fs::temp_directory_path() /
                    ("relact-fatal-" + std::string(c.fault) + "-" + std::to_string(getpid()));
