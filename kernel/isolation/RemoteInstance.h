@@ -33,8 +33,9 @@ class RemoteInstance final : public ActivityInstance {
   /// reads an Outcome and the worker status from the answer.
   Outcome send(const WireWriter& command, const char* what, double timeout);
   Outcome lost(const char* what) const;
-  /// Hands the child the statenum the kernel wrote into the shadow, when it changed.
-  void syncStatenum();
+  /// Appends to a Start or Step command the statenum the kernel wrote into the shadow, when it
+  /// changed (a flag, then the value): the child sets it before the call, in the same round trip.
+  void writeStatenum(WireWriter& command);
   std::string label(const char* what) const;
 
   std::shared_ptr<WorkerProcess> process_;
@@ -44,6 +45,7 @@ class RemoteInstance final : public ActivityInstance {
   bool workerFailed_ = false;
   bool attached_ = false;
   int forwardedStatenum_ = CONFIGURE;
+  WireWriter stepCommand_;
   /// Only statenum is used: the kernel writes the state it sets here, as for a local activity.
   /// (Held by pointer: Activity's destructor may throw, this class's may not.)
   std::unique_ptr<Activity> shadow_ = std::make_unique<Activity>();

@@ -51,12 +51,22 @@ class WorkerProcess {
   WorkerProcess(const WorkerProcess&) = delete;
   WorkerProcess& operator=(const WorkerProcess&) = delete;
 
-  /// Sends a command and waits for its answer (kernel thread only). False when the child is
-  /// dead or was killed on the way (fault() says how); `during` names the call for that message.
-  bool call(const WireWriter& command, std::uint32_t instance, const std::string& during,
-            double timeoutSeconds, std::string* answer);
+  /// Names a call for the fault message: "step of (X a)". Both strings must outlive the call.
+  struct CallName {
+    const char* what;
+    const std::string* of = nullptr;
+  };
+  /// Sends a command and waits for its answer (kernel thread only); *answer reads it in place,
+  /// valid until the next call. False when the child is dead or was killed on the way (fault()
+  /// says how). Nothing is allocated and the only system calls are one futex wake and wait, so
+  /// that a tick pays little more than the two context switches.
+  bool call(const WireWriter& command, std::uint32_t instance, CallName during,
+            double timeoutSeconds, WireReader* answer);
   bool alive();
   std::optional<WorkerFault> fault() const;
+  /// Ends a Step command with the robot's state when the world has moved since this child got
+  /// it last (a RobotSync code, then the state). Kernel thread only.
+  void writeRobotState(WireWriter& command);
   /// Kills the child (SIGKILL); `what` becomes the fault's description.
   void terminate(const std::string& what) { kill(what); }
 
@@ -79,6 +89,7 @@ class WorkerProcess {
   bool reap();
   void kill(const std::string& what);
   bool overMemory();
+  static std::string callName(CallName name);
   void recordExit(int status);
 
   std::string pluginFile_;
@@ -88,10 +99,12 @@ class WorkerProcess {
   pid_t pid_ = -1;
   mutable std::mutex faultMutex_;  ///< guards pid reaping and fault_
   bool reaped_ = false;
+  std::atomic<bool> ended_{false};  ///< reaped_, readable without the lock
   std::optional<WorkerFault> fault_;
   std::string pendingKill_;  ///< why the kernel killed it, for the fault
-  std::string during_;       ///< the call in flight (kernel thread writes, under faultMutex_)
+  CallName during_{nullptr};  ///< the call in flight (kernel thread writes, under faultMutex_)
   std::uint32_t duringInstance_ = 0;
+  double robotSentAt_ = -1.0;  ///< the world time of the robot state the child has, kernel thread
   mutable std::mutex contextsMutex_;
   std::map<std::uint32_t, ActivityContext*> contexts_;
   std::uint32_t nextId_ = 1;
