@@ -68,6 +68,7 @@ void WireWriter::object(const ObjectInfo& object) {
   pod(object.shape.length);
   isometry(object.pose);
   boolean(object.fixed);
+  boolean(object.collide);
 }
 
 void WireWriter::objects(const std::vector<ObjectInfo>& objects) {
@@ -81,6 +82,7 @@ void WireWriter::contacts(const std::vector<ContactInfo>& contacts) {
     string(c.bodyA);
     string(c.bodyB);
     pod(c.depth);
+    for (int i = 0; i < 3; ++i) pod(c.point[i]);
   }
 }
 
@@ -218,6 +220,7 @@ ObjectInfo WireReader::object() {
   o.shape.length = pod<double>();
   o.pose = isometry();
   o.fixed = boolean();
+  o.collide = boolean();
   return o;
 }
 
@@ -236,6 +239,7 @@ std::vector<ContactInfo> WireReader::contacts() {
     c.bodyA = string();
     c.bodyB = string();
     c.depth = pod<double>();
+    for (int i = 0; i < 3; ++i) c.point[i] = pod<double>();
     out.push_back(c);
   }
   return out;
