@@ -48,16 +48,15 @@ void Kernel::startWatchdog() {
       std::string type = who.substr(1, who.find_first_of(" )") - 1);
       line = signal + " in " + what + " of " + who +
              ": the run ended; to survive this, run the type in its own process: --isolate " + type;
-      auto host = hosts_.find(who);
-      if (host != hosts_.end())
-        host->second->markError(signal + " in " + what + " ended the kernel's process (isolate " +
-                                type + " to survive it)");
+      if (ActivityHost* host = activities_.find(who))
+        host->markError(signal + " in " + what + " ended the kernel's process (isolate " + type +
+                        " to survive it)");
     } else {
       line = signal + (onKernelThread ? " in the kernel's own code" : " on an activity's thread") +
              ": the run ended; --isolate-all runs every activity in its own process";
     }
     for (const StateChange& change : state_.takeChanges()) {
-      FactEvent event{time_.load(), change.op, change.fact.text()};
+      FactEvent event{time(), change.op, change.fact.text()};
       for (const FactListener& listener : listeners_) listener(event);
     }
     emergencyExitReason() = {line, 128 + signum};

@@ -26,7 +26,8 @@ void RunMonitor::expect(std::optional<Fact> goal, std::vector<Fact> fail) {
   goal_ = std::move(goal);
   fail_ = std::move(fail);
   goalPattern_ = goal_ ? FactPattern(*goal_) : FactPattern();
-  failPatterns_.assign(fail_.begin(), fail_.end());
+  failPatterns_.clear();
+  for (const Fact& f : fail_) failPatterns_.emplace_back(f);
   goalSeen_ = false;
   failSeen_.assign(fail_.size(), false);
   firstFail_.clear();

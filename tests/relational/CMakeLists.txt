@@ -19,5 +19,7 @@ add_executable(pattern_tests
   StateNameTests.cpp
   ${PROJECT_SOURCE_DIR}/kernel/cli/ShellTimelineFilter.cpp)
 target_link_libraries(pattern_tests PRIVATE relact::kernel doctest::doctest)
+# The shell's filter is the cli's (built into the relact command, not a library).
+target_include_directories(pattern_tests PRIVATE ${CMAKE_BINARY_DIR}/include-roots/cli)
 add_test(NAME relational.pattern COMMAND pattern_tests --test-suite=pattern)
 add_test(NAME sdk.state_names COMMAND pattern_tests --test-suite=state_names)

@@ -9,7 +9,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 #include <relact/testing/Harness.h>
-#include <stdlib.h>
+#include <cstdlib>
 
 #include <cstdio>
 #include <filesystem>

@@ -3,7 +3,7 @@
 // infeasible start as the error's message at once. ctest: plugin.KOMO.messages.
 #include <doctest/doctest.h>
 #include <relact/testing/Harness.h>
-#include <stdlib.h>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
