@@ -1,6 +1,7 @@
 #include "TrajectoryReader.h"
 
 #include <relact/ActivityException.h>
+#include <relact/InputError.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -22,24 +23,6 @@ std::vector<std::string> split(const std::string& line) {
   std::istringstream in(line);
   std::vector<std::string> out;
   for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-/// A message quotes the file's text: line breaks and controls are escaped (\r, \x1b) so that
-/// the message stays one line.
-std::string oneLine(const std::string& text) {
-  static const char hex[] = "0123456789abcdef";
-  std::string out;
-  for (unsigned char c : text) {
-    if (c == '\n')
-      out += "\\n";
-    else if (c == '\r')
-      out += "\\r";
-    else if ((c < 0x20 && c != '\t') || c == 0x7f)
-      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-    else
-      out += static_cast<char>(c);
-  }
   return out;
 }
 

@@ -10,8 +10,8 @@ std::string located(const std::string& file, int line, int column, const std::st
   return out.empty() ? message : out + ": " + message;
 }
 
-/// A message quotes the user's text, which may hold line breaks or terminal controls: they are
-/// written as escapes (\n, \x1b) so that the message stays one line (tabs stay).
+}  // namespace
+
 std::string oneLine(const std::string& text) {
   static const char hex[] = "0123456789abcdef";
   std::string out;
@@ -27,8 +27,6 @@ std::string oneLine(const std::string& text) {
   }
   return out;
 }
-
-}  // namespace
 
 InputError::InputError(std::string file, int line, int column, const std::string& message,
                        std::string key)

@@ -6,8 +6,6 @@
 
 namespace relact::komo {
 
-namespace {
-
 const ObjectInfo* findObject(const std::vector<ObjectInfo>& objects, const std::string& name) {
   for (const ObjectInfo& o : objects)
     if (o.name == name) return &o;
@@ -19,6 +17,8 @@ std::string objectNames(const std::vector<ObjectInfo>& objects) {
   for (const ObjectInfo& o : objects) out += (out.empty() ? "" : ", ") + o.name;
   return out.empty() ? "none" : out;
 }
+
+namespace {
 
 int jointOfChild(const KinematicModel& model, int link) {
   const auto& joints = model.joints();

@@ -21,18 +21,6 @@ std::pair<int, int> steps(const TimeWindow& w, int T) {
   return {begin, end};
 }
 
-const ObjectInfo* findObject(const std::vector<ObjectInfo>& objects, const std::string& name) {
-  for (const ObjectInfo& o : objects)
-    if (o.name == name) return &o;
-  return nullptr;
-}
-
-std::string objectNames(const std::vector<ObjectInfo>& objects) {
-  std::string out;
-  for (const ObjectInfo& o : objects) out += (out.empty() ? "" : ", ") + o.name;
-  return out.empty() ? "none" : out;
-}
-
 }  // namespace
 
 Problem::Problem(const Specs& specs, const KinematicModel& m, const Eigen::VectorXd& start,

@@ -6,6 +6,10 @@
 
 namespace relact {
 
+/// `text` with line breaks and terminal controls written as escapes (\n, \r, \x1b; tabs stay),
+/// so that a message quoting a user's file stays one line.
+std::string oneLine(const std::string& text);
+
 class InputError : public std::runtime_error {
  public:
   /// line and column are 1-based; 0 means unknown. `key` is the path of the offending key in

@@ -5,11 +5,17 @@
 // reported instead: iterating on it could only end in "no feasible solution".
 #include <relact/KinematicModel.h>
 
+#include <string>
 #include <vector>
 
 #include "komo/Specs.h"
 
 namespace relact::komo {
+
+/// The world object called `name`, or null.
+const ObjectInfo* findObject(const std::vector<ObjectInfo>& objects, const std::string& name);
+/// "table, objA" (or "none"), for messages that list what there is.
+std::string objectNames(const std::vector<ObjectInfo>& objects);
 
 /// The objects the collision constraint keeps the robot away from: those the specs list, or all
 /// of `world` when the list is empty. The one place that decides what KOMO plans around.
