@@ -48,6 +48,23 @@ if(RELACT_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/test_${suite}.py)
     set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${python_test_env}")
   endforeach()
+  # Under a sanitizer the interpreter (not instrumented) must load the sanitizer's runtime before
+  # the binding. CPython does not free everything at exit, so LeakSanitizer stays off here (the
+  # C++ suites check the kernel for leaks); address and UB errors still fail the suites.
+  if(RELACT_ASAN OR RELACT_TSAN)
+    if(RELACT_ASAN)
+      set(sanitizer_runtime libasan.so)
+    else()
+      set(sanitizer_runtime libtsan.so)
+    endif()
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${sanitizer_runtime}
+                    OUTPUT_VARIABLE sanitizer_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    foreach(suite session strategies interrupt docs share)
+      set_property(TEST python_${suite} APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${sanitizer_runtime}")
+      set_property(TEST python_${suite} PROPERTY ENVIRONMENT_MODIFICATION
+                   "ASAN_OPTIONS=string_append::detect_leaks=0")
+    endforeach()
+  endif()
 endif()
 
 # Installed as in the build tree: lib/python/relact/ next to lib/relact/plugins/.

@@ -25,7 +25,9 @@ case "$kind" in
     build="${RELACT_SANITIZE_BUILD_DIR:-$here/build-tsan}"
     cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DRELACT_TSAN=ON \
       -DRELACT_BUILD_BENCHMARKS=OFF ${RELACT_CMAKE_ARGS:-}
-    export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
+    # Cyclone DDS (Debian's, not instrumented) races with itself as TSan sees it: suppressed for
+    # libddsc frames only (tests/share/tsan.supp says why), in every suite that shares facts.
+    export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$here/tests/share/tsan.supp}"
     ;;
   fuzz)
     build="${RELACT_SANITIZE_BUILD_DIR:-$here/build-fuzz}"
