@@ -151,7 +151,9 @@ TEST_CASE("a specs parameter that is not a string, or a misspelt key: fileerr KO
 }
 
 TEST_CASE("unreachable.yaml: error KOMO, and no trajectory is written") {
-  Harness h(scenario(), {KOMO_PLUGIN}, options());
+  // The failing solve runs to its iteration limit: over the default worker_wait (5 s) under
+  // ASan, after which simulated time would run on without it.
+  Harness h(scenario("{ rate_hz: 100, worker_wait: 120 }"), {KOMO_PLUGIN}, options());
   h.fact("(KOMO){ specs=\"komo/unreachable.yaml\" }");
   REQUIRE(h.runUntil("(error KOMO)", 1.0));
   INFO(stateFact(h, "error"));

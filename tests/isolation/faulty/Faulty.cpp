@@ -24,6 +24,9 @@ using namespace relact;
 volatile int g_zero = 0;
 volatile int g_one = 1;
 
+// The faults are meant to reach the hardware: under UBSan the null store and the division by
+// zero would end the worker with UBSan's report and exit code instead of SIGSEGV and SIGFPE.
+__attribute__((no_sanitize("null", "integer-divide-by-zero")))
 void injectFault(const std::string& fault, const std::string& where) {
   if (fault == "throw_std") throw std::runtime_error("Faulty: std::runtime_error in " + where);
   if (fault == "throw_other") throw 42;
