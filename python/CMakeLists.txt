@@ -59,6 +59,10 @@ if(RELACT_BUILD_TESTS)
     endif()
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${sanitizer_runtime}
                     OUTPUT_VARIABLE sanitizer_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    # ASan finds the C++ runtime's __cxa_throw at start only if it is loaded then, too.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+                    OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(sanitizer_runtime "${sanitizer_runtime}:${cxx_runtime}")
     foreach(suite session strategies interrupt docs share)
       set_property(TEST python_${suite} APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${sanitizer_runtime}")
       set_property(TEST python_${suite} PROPERTY ENVIRONMENT_MODIFICATION

@@ -19,7 +19,8 @@ case "$kind" in
       -DRELACT_BUILD_BENCHMARKS=OFF ${RELACT_CMAKE_ARGS:-}
     export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0}"
     export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
-    export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp}"  # urdfdom's own leak
+    # urdfdom's own leak; no statistics of used suppressions on stderr (tests compare stderr).
+    export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan.supp:print_suppressions=0}"
     ;;
   tsan)
     build="${RELACT_SANITIZE_BUILD_DIR:-$here/build-tsan}"
