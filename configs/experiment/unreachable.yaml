@@ -15,7 +15,9 @@ world:
     - { name: table,    shape: box,    size: [0.8, 0.8, 0.05], pos: [0.7, 0, 0.0],   fixed: true }
     - { name: objA,     shape: sphere, radius: 0.03,           pos: [0.55, 0.25, 0.055] }
     - { name: obstacle, shape: box,    size: [0.05, 0.3, 0.3], pos: [0.5, 0, 0.175], fixed: true }
-kernel: { rate_hz: 100, clock: lockstep, timeout: 30 }
+# The failing solve runs all its iterations: some seconds under a sanitizer, longer than the
+# default worker_wait (5 s), so simulated time waits for it up to 60 s.
+kernel: { rate_hz: 100, clock: lockstep, timeout: 30, worker_wait: 60 }
 facts:
   - '(KOMO){ specs="../komo/unreachable.yaml" }'
 rules:
