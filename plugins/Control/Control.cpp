@@ -92,7 +92,10 @@ struct Control : relact::ActivityS {
     } else {
       throw relact::ActivityException("Control: unknown task '" + mode_ + "' (pos or qItself)");
     }
-    if (mode_ == "pos") warnIfTargetInsideFixedObject();
+    if (mode_ == "pos") {
+      warnIfFrameInsideOwnLink(m);
+      warnIfTargetInsideFixedObject();
+    }
     data_ = m.createData();
     J_.resize(3, r.dof());
     qr_ = r.state().q;
@@ -171,6 +174,23 @@ struct Control : relact::ActivityS {
     auto o = world().object(object_);
     if (!o) throw relact::ActivityException("Control: the object '" + object_ + "' is gone");
     return o->pose.translation() + offset_;
+  }
+
+  /// A frame inside its own link's collision body puts that link in contact wherever the frame
+  /// goes (a hand frame at the flange, say): say so before the motion is blocked.
+  void warnIfFrameInsideOwnLink(const relact::KinematicModel& m) {
+    const relact::KinematicFrame& f = m.frame(frame_);
+    double deepest = 0;
+    for (const relact::CollisionBody& c : m.collisionBodies())
+      if (c.link == f.link)
+        deepest = std::min(deepest, relact::capsuleDistance(f.offset.translation(), c.a, c.b,
+                                                            c.radius));
+    if (deepest >= 0) return;
+    const std::string& link = m.linkNames()[f.link];
+    log("Control: frame '" + f.name + "' lies " + formatNumber(std::round(-deepest * 1e4) / 10) +
+            " mm inside the collision body of its own link '" + link + "': where the frame goes, " +
+            link + " is in contact (move the frame out of the link, e.g. further along its axis)",
+        relact::LogLevel::Warning);
   }
 
   /// A frame cannot reach a point inside a fixed object (the centre of a table, say): say so

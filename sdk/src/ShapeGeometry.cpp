@@ -269,4 +269,12 @@ const char* shapeTypeName(ShapeType type) {
   return "?";
 }
 
+double capsuleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       double radius) {
+  const Eigen::Vector3d axis = b - a;
+  const double length2 = axis.squaredNorm();
+  const double s = length2 > 0 ? std::clamp((p - a).dot(axis) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * axis)).norm() - radius;
+}
+
 }  // namespace relact

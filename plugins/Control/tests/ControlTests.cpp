@@ -106,6 +106,31 @@ TEST_CASE("pos: a target inside a fixed object is warned about at configure time
     CHECK(line.find("inside fixed object") == std::string::npos);
 }
 
+TEST_CASE("pos: a frame inside its own link's collision body is warned about at configure time") {
+  // link7's collision cylinder has radius 5 cm and ends 4.5 cm along the link: a frame 2 cm
+  // along it is 5 cm deep in it; endeff (10 cm along) is clear of it.
+  std::string inside = scenario(kObjects);
+  const std::string frames = "frames: { endeff: { link: link7, pos: [0, 0, 0.1] } }";
+  REQUIRE(inside.find(frames) != std::string::npos);
+  inside.replace(inside.find(frames), frames.size(),
+                 "frames: { endeff: { link: link7, pos: [0, 0, 0.1] }, flange: { link: link7, "
+                 "pos: [0, 0, 0.02] } }");
+  auto warned = [](const Harness& h) {
+    for (const std::string& line : h.log())
+      if (line.find("inside the collision body of its own link 'link7'") != std::string::npos)
+        return true;
+    return false;
+  };
+  Harness h(inside, {CONTROL_PLUGIN}, options());
+  h.fact("(Control pos flange marker){ tol=.01 offset=[0,0,0.15] }");
+  h.tick();
+  CHECK(warned(h));
+  Harness clear(inside, {CONTROL_PLUGIN}, options());
+  clear.fact("(Control pos endeff marker){ tol=.01 offset=[0,0,0.15] }");
+  clear.tick();
+  CHECK_FALSE(warned(clear));
+}
+
 TEST_CASE("pos: the same point without the box is reached") {
   Harness h(
       scenario(

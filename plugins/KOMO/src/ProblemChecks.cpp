@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include <relact/ShapeGeometry.h>
+
 namespace relact::komo {
 
 namespace {
@@ -26,20 +28,12 @@ const std::string& linkOf(const KinematicModel& model, int body) {
   return model.linkNames()[model.collisionBodies()[body].link];
 }
 
-/// Signed distance of a point (link coordinates) to a sphere or capsule body of that link.
-double distanceToBody(const Eigen::Vector3d& p, const CollisionBody& c) {
-  const Eigen::Vector3d axis = c.b - c.a;
-  const double length2 = axis.squaredNorm();
-  const double s = length2 > 0 ? std::clamp((p - c.a).dot(axis) / length2, 0.0, 1.0) : 0.0;
-  return (p - (c.a + s * axis)).norm() - c.radius;
-}
-
 void targetsInsideFixedObjects(const Problem& p, const std::vector<ObjectInfo>& world,
                                std::vector<std::string>& out) {
   for (const ReachTask& r : p.reach) {
     for (const ObjectInfo& o : world) {
       if (!o.fixed || !o.collide) continue;
-      const double d = pointDistance(r.target, o);
+      const double d = shapeDistance(o.shape, o.pose, r.target).distance;
       if (d >= 0) continue;
       out.push_back("the target of reach " + r.description + " " + point(r.target) + " lies " +
                     metres(-d) + " inside the fixed object '" + o.name +
@@ -58,7 +52,7 @@ void framesInsideOwnLinks(const Problem& p, std::vector<std::string>& out) {
     const KinematicFrame& f = m.frame(r.frame);
     double deepest = 0;
     for (const CollisionBody& c : m.collisionBodies())
-      if (c.link == f.link) deepest = std::min(deepest, distanceToBody(f.offset.translation(), c));
+      if (c.link == f.link) deepest = std::min(deepest, capsuleDistance(f.offset.translation(), c.a, c.b, c.radius));
     if (deepest >= 0) continue;
     const std::string& link = m.linkNames()[f.link];
     out.push_back("frame '" + f.name + "' lies " + metres(-deepest) +
@@ -91,18 +85,6 @@ void unmovablePairs(const Problem& p, std::vector<std::string>& out) {
 }
 
 }  // namespace
-
-double pointDistance(const Eigen::Vector3d& p, const ObjectInfo& object) {
-  // The SDK's signed distances are per collision body: a point is a body of radius zero on a
-  // robot of one link placed at the point.
-  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
-  at.translation() = p;
-  const KinematicModel pointModel({"point"}, {}, {CollisionBody{0, {0, 0, 0}, {0, 0, 0}, 0.0}}, at);
-  KinematicData data = pointModel.createData();
-  pointModel.forwardKinematics(Eigen::VectorXd(), data);
-  Eigen::VectorXd gradient(0);
-  return pointModel.distance(data, 0, object, gradient);
-}
 
 std::vector<std::string> problemWarnings(const Problem& p, const std::vector<ObjectInfo>& world) {
   std::vector<std::string> out;

@@ -198,13 +198,3 @@ TEST_CASE("warnings: a target inside a fixed object, a frame inside its own link
                       "'link7'"));
   }
 }
-
-TEST_CASE("pointDistance: signed, negative inside") {
-  const ObjectInfo b = box("b", {0.2, 0.4, 0.6}, {1, 2, 3});
-  CHECK(pointDistance({1, 2, 3}, b) == doctest::Approx(-0.1));
-  CHECK(pointDistance({1.5, 2, 3}, b) == doctest::Approx(0.4));
-  ObjectInfo s;
-  s.shape.type = ShapeType::Sphere;
-  s.shape.radius = 0.5;
-  CHECK(pointDistance({0, 0, 2}, s) == doctest::Approx(1.5));
-}

@@ -25,6 +25,11 @@ ShapeDistance shapeDistanceLocal(const Shape& shape, const Eigen::Vector3d& p);
 ShapeDistance shapeDistance(const Shape& shape, const Eigen::Isometry3d& pose,
                             const Eigen::Vector3d& p);
 
+/// Signed distance of point p to the capsule of `radius` about the segment a–b (a ball when
+/// a == b), all in one frame: how the robot's collision bodies are measured.
+double capsuleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       double radius);
+
 /// Radius of the smallest sphere about the shape's origin that contains the shape.
 double boundingRadius(const Shape& shape);
 

@@ -22,7 +22,4 @@ std::vector<std::string> problemWarnings(const Problem& problem,
 /// than `tolerance` inside an object at q0. Names the deepest pair's link, object and depth.
 std::string startCollision(const Problem& problem, double tolerance);
 
-/// Signed distance of a world point to an object (negative inside).
-double pointDistance(const Eigen::Vector3d& point, const ObjectInfo& object);
-
 }  // namespace relact::komo
