@@ -64,8 +64,8 @@ if(RELACT_BUILD_TESTS)
                     OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     set(sanitizer_runtime "${sanitizer_runtime}:${cxx_runtime}")
     foreach(suite session strategies interrupt docs share)
-      set_property(TEST python_${suite} APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${sanitizer_runtime}")
-      set_property(TEST python_${suite} PROPERTY ENVIRONMENT_MODIFICATION
+      set_property(TEST python.${suite} APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${sanitizer_runtime}")
+      set_property(TEST python.${suite} PROPERTY ENVIRONMENT_MODIFICATION
                    "ASAN_OPTIONS=string_append::detect_leaks=0")
     endforeach()
   endif()
