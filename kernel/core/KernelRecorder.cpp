@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Kernel.h"
+#include "core/Logger.h"
 #include "relact/State.h"
 #include "relational/FactParser.h"
 #include "world/WorldSpec.h"
@@ -16,16 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kSamplePeriod = 0.01;  // joints, frames and objects at most at 100 Hz
-
-const char* levelName(LogLevel level) {
-  switch (level) {
-    case LogLevel::Debug: return "debug";
-    case LogLevel::Info: return "info";
-    case LogLevel::Warning: return "warning";
-    case LogLevel::Error: return "error";
-  }
-  return "?";
-}
 
 std::string predicateOf(const std::string& fact) {
   auto end = fact.find_first_of(" ){", 1);

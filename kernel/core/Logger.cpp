@@ -2,7 +2,6 @@
 
 namespace relact::internal {
 
-namespace {
 const char* levelName(LogLevel level) {
   switch (level) {
     case LogLevel::Debug: return "debug";
@@ -12,7 +11,6 @@ const char* levelName(LogLevel level) {
   }
   return "?";
 }
-}  // namespace
 
 void Logger::log(LogLevel level, const std::string& who, const std::string& message) {
   // Debug lines (a solver's every iteration) would drown the run's log: the kernel drops them.

@@ -10,6 +10,9 @@
 
 namespace relact::internal {
 
+/// "debug", "info", "warning", "error": as log lines and recordings name a level.
+const char* levelName(LogLevel level);
+
 class Logger {
  public:
   using TimeSource = std::function<double()>;
