@@ -9,12 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "relational/HugePageAllocator.h"
+#include "relational/SlotBucket.h"
 #include "relational/SymbolTable.h"
 
 namespace relact::internal {
-
-using SlotBucket = std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>>;
 
 struct BucketKey {
   SymbolId predicate;
@@ -72,6 +70,8 @@ class BucketIndex {
     SlotBucket bucket;
     bool used() const { return key.predicate != kNoSymbol; }
   };
+  // Two entries per fact of a file whose symbols are mostly new (each symbol's own bucket).
+  static_assert(sizeof(Entry) == 24, "an index entry is a key and an inline bucket");
 
   static std::uint64_t hashOf(const BucketKey& k) {
     std::uint64_t h = (std::uint64_t{k.predicate} << 32 | k.symbol) ^
@@ -90,8 +90,8 @@ class BucketIndex {
     return kMissing;
   }
   void grow() {
-    std::vector<Entry> old = std::move(entries_);
-    entries_ = std::vector<Entry>(old.empty() ? 16 : old.size() * 2);
+    Entries old = std::move(entries_);
+    entries_ = Entries(old.empty() ? 16 : old.size() * 2);
     std::size_t mask = entries_.size() - 1;
     for (Entry& entry : old) {
       if (!entry.used()) continue;
@@ -101,7 +101,8 @@ class BucketIndex {
     }
   }
 
-  std::vector<Entry> entries_;
+  using Entries = std::vector<Entry, HugePageAllocator<Entry>>;
+  Entries entries_;
   std::size_t size_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <map>
 #include <random>
 #include <tuple>
+#include <vector>
 
 #include "relational/BucketIndex.h"
 
@@ -37,4 +38,29 @@ TEST_CASE("the bucket index agrees with std::map under random inserts and erases
     }
   }
   CHECK(index.find({99, 0, 0}) == nullptr);
+}
+
+TEST_CASE("a slot bucket agrees with std::vector across its inline and heap forms") {
+  // Sizes wander between 0 and ~300, so the bucket moves inline <-> heap and grows and shrinks.
+  std::mt19937 random(11);
+  SlotBucket bucket;
+  std::vector<std::uint32_t> reference;
+  for (std::uint32_t step = 0; step < 50000; ++step) {
+    bool grow = reference.empty() || random() % 100 < (step / 5000 % 2 ? 35u : 65u);
+    if (grow) {
+      bucket.push_back(step);
+      reference.push_back(step);
+    } else {
+      std::uint32_t i = static_cast<std::uint32_t>(random() % reference.size());
+      bucket[i] = bucket.back();  // the swap-and-pop the state's unlink does
+      reference[i] = reference.back();
+      bucket.pop_back();
+      reference.pop_back();
+    }
+    REQUIRE(bucket.size() == reference.size());
+    if (step % 97 == 0) CHECK(std::vector<std::uint32_t>(bucket.begin(), bucket.end()) == reference);
+  }
+  SlotBucket moved = std::move(bucket);
+  CHECK(bucket.empty());
+  CHECK(std::vector<std::uint32_t>(moved.begin(), moved.end()) == reference);
 }
