@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/Scenario.h"
+#include "relational/FactFileLoader.h"
 #include "relational/FactParser.h"
 #include "relational/ForwardChainer.h"
 #include "relational/RuleParser.h"
@@ -420,7 +421,7 @@ int processMode(const std::string& name, const std::string& path) {
   if (w->yaml) {
     for (const Fact& fact : loadScenario(path).facts) state.add(fact);
   } else {
-    for (const Fact& fact : loadFactFile(path)) state.add(fact);
+    applyFactFile(state, path);  // parsed and interned straight into the state
   }
   double firings = 0;
   if (*w->rules) {

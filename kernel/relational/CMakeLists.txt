@@ -3,6 +3,7 @@ add_library(relact_relational STATIC
   ChangedFact.cpp
   Fact.cpp
   FactParser.cpp
+  FactFileLoader.cpp
   FactPattern.cpp
   SymbolTable.cpp
   RelationalState.cpp

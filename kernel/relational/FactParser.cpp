@@ -105,9 +105,18 @@ void FactParser::failAt(std::size_t at, const std::string& what) const {
 }
 
 Fact FactParser::readFact() {
+  Fact fact;
+  std::vector<std::string_view>& symbols = symbolViews_;
+  readFactParts(symbols, fact);
+  fact.symbols.reserve(symbols.size());
+  for (std::string_view symbol : symbols) fact.symbols.emplace_back(symbol);
+  return fact;
+}
+
+void FactParser::readFactParts(std::vector<std::string_view>& symbols, Fact& fact) {
+  symbols.clear();
   skipSpace();
   factStart_ = pos_;
-  Fact fact;
   if (!accept('('))
     fail(atEnd() ? "expected a fact '(...)', found the end of the text"
                  : std::string("expected '(' to start a fact, found '") + peek() + "'");
@@ -121,9 +130,9 @@ Fact FactParser::readFact() {
       if (atEnd()) fail("expected ')'");
       fail(std::string("expected a symbol or ')', found '") + peek() + "'");
     }
-    fact.symbols.emplace_back(symbol);
+    symbols.push_back(symbol);
   }
-  if (fact.symbols.empty()) failAt(pos_ - 2, "a fact needs at least one symbol");
+  if (symbols.empty()) failAt(pos_ - 2, "a fact needs at least one symbol");
   bool haveParams = false;
   for (;;) {
     std::size_t before = pos_;
@@ -146,7 +155,6 @@ Fact FactParser::readFact() {
   }
   if (accept('!')) fact.negated = true;
   factStart_ = std::string_view::npos;
-  return fact;
 }
 
 bool FactParser::paramBlockFollows() const {
@@ -285,12 +293,29 @@ std::vector<Fact> parseFacts(std::string_view text, const std::string& source) {
   return facts;
 }
 
-std::vector<Fact> loadFactFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "loadFactFile: cannot open the file");
+std::string readTextFile(const std::string& path, const char* api) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, std::string(api) + ": cannot open the file");
+  // One read into a string of the file's size: no stream buffer copy (fact files get large).
+  std::string text;
+  if (in.seekg(0, std::ios::end)) {
+    auto size = static_cast<std::streamoff>(in.tellg());
+    if (size >= 0 && in.seekg(0, std::ios::beg)) {
+      text.resize(static_cast<std::size_t>(size));
+      in.read(text.data(), size);
+      text.resize(static_cast<std::size_t>(in.gcount()));
+      if (in.peek() == std::char_traits<char>::eof()) return text;
+    }
+  }
+  in.clear();  // not seekable (a pipe): read it as a stream
+  in.seekg(0, std::ios::beg);
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parseFacts(buffer.str(), path);
+  return buffer.str();
+}
+
+std::vector<Fact> loadFactFile(const std::string& path) {
+  return parseFacts(readTextFile(path, "loadFactFile"), path);
 }
 
 }  // namespace relact::internal

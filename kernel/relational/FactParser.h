@@ -21,6 +21,9 @@ std::vector<Fact> parseFacts(std::string_view text, const std::string& source);
 /// parseFacts of a file's contents; InputError if the file cannot be read.
 std::vector<Fact> loadFactFile(const std::string& path);
 
+/// A whole file's text; InputError("<api>: cannot open the file") if it cannot be read.
+std::string readTextFile(const std::string& path, const char* api);
+
 /// A cursor over a text that reads facts and the tokens around them, tracking line and column.
 /// The rule file reader builds on it.
 class FactParser {
@@ -41,6 +44,9 @@ class FactParser {
   std::string_view readSymbol();
   /// A fact starting at the current position ('(' next).
   Fact readFact();
+  /// readFact() without building the tuple's strings: `symbols` gets views into the text (valid
+  /// while the text is), `fact` the parameters, value and '!' (its symbols stay empty).
+  void readFactParts(std::vector<std::string_view>& symbols, Fact& fact);
 
   int line() const { return line_; }
   int column() const { return static_cast<int>(pos_ - lineStart_) + 1; }
@@ -70,6 +76,7 @@ class FactParser {
   bool singleText_;
   bool comments_ = true;
   std::size_t factStart_ = std::string_view::npos;
+  std::vector<std::string_view> symbolViews_;  // reused by readFact()
 };
 
 }  // namespace relact::internal

@@ -6,7 +6,8 @@ add_executable(relational_tests
   ForwardChainerTests.cpp
   RuleParserTests.cpp
   DocExampleTests.cpp
-  BucketIndexTests.cpp)
+  BucketIndexTests.cpp
+  FactFileLoaderTests.cpp)
 target_link_libraries(relational_tests PRIVATE relact::relational doctest::doctest)
 target_compile_definitions(relational_tests PRIVATE RELACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME relational.engine COMMAND relational_tests)

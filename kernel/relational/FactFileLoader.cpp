@@ -1,0 +1,60 @@
+#include "relational/FactFileLoader.h"
+
+#include <cstdint>
+#include <vector>
+
+#include "relational/FactParser.h"
+
+namespace relact::internal {
+
+namespace {
+
+/// A parsed fact: its interned tuple in the shared id list, and its extras if it has any.
+struct ParsedTuple {
+  std::uint32_t offset;
+  std::uint32_t arity;
+  std::uint32_t extras;  // index into the facts with parameters, a value or '!'; kPlain if none
+};
+constexpr std::uint32_t kPlain = 0xffffffffu;
+// Longer tuples take the checked path of RelationalState::add, which rejects absurd arities.
+constexpr std::size_t kMaxDirectArity = 0xffff;
+
+}  // namespace
+
+std::size_t applyFactText(RelationalState& state, std::string_view text,
+                          const std::string& source) {
+  FactParser parser(text, source);
+  std::vector<SymbolId> ids;
+  std::vector<ParsedTuple> tuples;
+  std::vector<Fact> extras;
+  std::vector<std::string_view> symbols;
+  for (parser.skipSpace(); !parser.atEnd(); parser.skipSpace()) {
+    Fact fact;
+    parser.readFactParts(symbols, fact);
+    bool plain = fact.params.empty() && !fact.value && !fact.negated;
+    if (!plain || symbols.size() > kMaxDirectArity) {
+      fact.symbols.assign(symbols.begin(), symbols.end());
+      tuples.push_back({0, 0, static_cast<std::uint32_t>(extras.size())});
+      extras.push_back(std::move(fact));
+      continue;
+    }
+    // Interning before the whole text is known to be good adds symbols, never facts.
+    tuples.push_back({static_cast<std::uint32_t>(ids.size()),
+                      static_cast<std::uint32_t>(symbols.size()), kPlain});
+    for (std::string_view symbol : symbols) ids.push_back(state.intern(symbol));
+  }
+  std::size_t changed = 0;
+  for (const ParsedTuple& tuple : tuples) {
+    if (tuple.extras != kPlain)
+      changed += state.apply(extras[tuple.extras]);
+    else
+      changed += state.addTuple({ids.data() + tuple.offset, tuple.arity}, {}, std::nullopt);
+  }
+  return changed;
+}
+
+std::size_t applyFactFile(RelationalState& state, const std::string& path) {
+  return applyFactText(state, readTextFile(path, "applyFactFile"), path);
+}
+
+}  // namespace relact::internal

@@ -1,0 +1,66 @@
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "common/InputError.h"
+#include "relational/FactFileLoader.h"
+#include "relational/FactParser.h"
+
+using namespace relact::internal;
+
+namespace {
+
+const char* kFacts = R"(# a fact file
+(on a b) (on b table)
+(conv KOMO){ tol=.01 name="x" } (cost a)=2.5
+(on a b)
+(clear c) (clear c)!
+)";
+
+std::string contents(const RelationalState& state) {
+  std::string out;
+  for (const Fact& fact : state.sortedFacts()) out += toString(fact) + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("applyFactText gives the state that parseFacts and apply of each fact give") {
+  RelationalState direct, reference;
+  CHECK(applyFactText(direct, kFacts, "facts.txt") == 6);  // the repeated (on a b) changes nothing
+  for (const Fact& fact : parseFacts(kFacts, "facts.txt")) reference.apply(fact);
+  CHECK(contents(direct) == contents(reference));
+  CHECK(direct.size() == 4);
+  CHECK(direct.find({"clear", "c"}) == nullptr);
+  REQUIRE(direct.find({"cost", "a"}));
+  CHECK(*direct.find({"cost", "a"})->value == 2.5);
+  CHECK(direct.takeChanges().size() == reference.takeChanges().size());
+}
+
+TEST_CASE("a malformed fact text is reported as parseFacts reports it, and adds nothing") {
+  const std::string text = "(on a b)\n(on b c)\n  (conv KOMO\n(on c d)\n";
+  std::string expected;
+  try {
+    parseFacts(text, "bad.facts");
+  } catch (const InputError& e) {
+    expected = e.what();
+  }
+  REQUIRE(!expected.empty());
+  RelationalState state;
+  try {
+    applyFactText(state, text, "bad.facts");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == expected);
+    CHECK(e.line() == 3);
+    CHECK(e.column() == 12);
+  }
+  CHECK(state.size() == 0);
+  CHECK(state.pendingChanges() == 0);
+}
+
+TEST_CASE("applyFactFile names a file it cannot read") {
+  RelationalState state;
+  CHECK_THROWS_WITH_AS(applyFactFile(state, "/nonexistent/facts.txt"),
+                       doctest::Contains("cannot open the file"), InputError);
+}
