@@ -36,7 +36,7 @@ class BucketIndex {
   }
   /// The bucket of `key`, and whether it is new (then empty).
   std::pair<SlotBucket*, bool> tryEmplace(const BucketKey& key) {
-    if ((size_ + 1) * 2 > entries_.size()) grow();
+    if ((size_ + 1) * 5 > entries_.size() * 4) grow();  // at most 4/5 full
     std::size_t mask = entries_.size() - 1;
     std::size_t i = hashOf(key) & mask;
     for (; entries_[i].used(); i = (i + 1) & mask)
@@ -62,6 +62,13 @@ class BucketIndex {
     --size_;
   }
   std::size_t size() const { return size_; }
+  /// Room for `entries` keys without growing: a bulk load then never holds the old and the new
+  /// table at once (at 2 * 10^5 buckets that was a third of the peak).
+  void reserve(std::size_t entries) {
+    std::size_t capacity = entries_.empty() ? 16 : entries_.size();
+    while (entries * 5 > capacity * 4) capacity *= 2;
+    if (capacity != entries_.size()) rehash(capacity);
+  }
 
  private:
   static constexpr std::size_t kMissing = ~std::size_t{0};
@@ -89,9 +96,10 @@ class BucketIndex {
       if (entries_[i].key == key) return i;
     return kMissing;
   }
-  void grow() {
+  void grow() { rehash(entries_.empty() ? 16 : entries_.size() * 2); }
+  void rehash(std::size_t capacity) {
     Entries old = std::move(entries_);
-    entries_ = Entries(old.empty() ? 16 : old.size() * 2);
+    entries_ = Entries(capacity);
     std::size_t mask = entries_.size() - 1;
     for (Entry& entry : old) {
       if (!entry.used()) continue;

@@ -122,6 +122,9 @@ class RelationalState {
   /// add() and remove() on interned tuples.
   bool addTuple(IdSpan tuple, relact::Params params, std::optional<double> value);
   bool removeTuple(IdSpan tuple);
+  /// A hint before adding many facts: about `buckets` new index buckets will be made (a new
+  /// symbol makes one), so the index is sized once instead of growing step by step.
+  void reserveBuckets(std::size_t buckets) { buckets_.reserve(buckets_.size() + buckets); }
   /// Live slots in the order their facts were added.
   std::vector<SlotId> slotsInOrder() const;
   /// The journal records structural changes (tuples added or removed) while enabled.

@@ -29,7 +29,7 @@ void SymbolTable::grow() {
 }
 
 SymbolId SymbolTable::intern(std::string_view text) {
-  if (2 * (names_.size() + 1) > cells_.size()) grow();
+  if (5 * (names_.size() + 1) > 4 * cells_.size()) grow();
   std::uint64_t hash = hashOf(text);
   Cell& cell = cells_[probe(text, hash)];
   if (cell.id != kNoSymbol) return cell.id;

@@ -25,7 +25,8 @@ class SymbolTable {
   std::size_t size() const { return names_.size(); }
 
  private:
-  // Open addressing, linear probing, at most half full: one 8-byte cell per two slots instead of
+  // Open addressing, linear probing, at most 4/5 full (the tag spares the string compares of
+  // the longer probe runs): 8-byte cells instead of
   // a heap node per symbol (a fact file of 10^5 facts interns about as many symbols, and the
   // node map's allocations and pointer chasing were a quarter of loading it).
   struct Cell {

@@ -1,6 +1,8 @@
 #include "relact/ConfigNode.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,11 +10,13 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace relact {
 namespace {
 
 using Kind = ConfigNode::Data::Kind;
+using Data = ConfigNode::Data;
 
 /// 'a', 'b' or 'c'
 std::string alternatives(const std::vector<std::string>& words) {
@@ -24,21 +28,120 @@ std::string alternatives(const std::vector<std::string>& words) {
   return out;
 }
 
-}  // namespace
+/// Builds the tree straight from yaml-cpp's parser events: no yaml-cpp node tree first (a
+/// scenario with 10^5 facts made one of ~10^5 reference-counted nodes in a std::set, a third of
+/// its load time and memory). An alias shares the anchored subtree instead of copying it; what
+/// aliases add, counted as if expanded, is bounded, so an alias bomb is refused quickly.
+class TreeBuilder : public YAML::EventHandler {
+ public:
+  explicit TreeBuilder(const std::string& file) : file_(file) {}
 
-ConfigNode ConfigNode::load(const std::string& file, const std::string& label) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, 0, 0, "cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file, label);
-}
+  /// The document's top node (a null one for an empty document).
+  std::shared_ptr<const Data> root() {
+    if (!root_) root_ = std::make_shared<Data>();
+    return root_;
+  }
 
-ConfigNode ConfigNode::parse(const std::string& text, const std::string& file,
-                             const std::string& label) {
-  YAML::Node root;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    complete({make(mark, Kind::Null), anchor, 1, 1});
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    Open node{make(mark, Kind::Scalar), anchor, 1, 1};
+    node.data->scalar = value;
+    node.data->quoted = tag == "!";  // yaml-cpp tags a quoted scalar "!"
+    complete(std::move(node));
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto found = anchors_.find(anchor);
+    // An alias to an anchor still open is one inside its own anchor: an endless tree.
+    if (found == anchors_.end()) failAt(mark, kTooDeep);
+    const Done& done = found->second;
+    aliasNodes_ += done.nodes;
+    if (aliasNodes_ > kAliasBudget) failAt(mark, kTooLarge);
+    attach(done);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open_.push_back({make(mark, Kind::List), anchor, 1, 1});
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open_.push_back({make(mark, Kind::Map), anchor, 1, 1});
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  static constexpr std::size_t kAliasBudget = 250000;
+  static constexpr std::size_t kMaxHeight = 1001;
+  static constexpr const char* kTooDeep =
+      "YAML nested too deeply (more than 1000 levels through aliases)";
+  static constexpr const char* kTooLarge =
+      "the document is too large once its aliases are expanded (more than 250000 nodes)";
+
+  /// A node being built, with its size and height as if its aliases were expanded.
+  struct Open {
+    std::shared_ptr<Data> data;
+    YAML::anchor_t anchor;
+    std::size_t nodes, height;
+  };
+  struct Done {
+    std::shared_ptr<const Data> data;
+    std::size_t nodes, height;
+  };
+
+  static std::shared_ptr<Data> make(const YAML::Mark& mark, Kind kind) {
+    auto data = std::make_shared<Data>();
+    data->kind = kind;
+    data->line = mark.line >= 0 ? mark.line + 1 : 0;
+    data->column = mark.column >= 0 ? mark.column + 1 : 0;
+    return data;
+  }
+  [[noreturn]] void failAt(const YAML::Mark& mark, const char* what) const {
+    throw InputError(file_, mark.line >= 0 ? mark.line + 1 : 0,
+                     mark.column >= 0 ? mark.column + 1 : 0, what);
+  }
+  void close() {
+    Open node = std::move(open_.back());
+    open_.pop_back();
+    complete(std::move(node));
+  }
+  void complete(Open node) {
+    if (node.height > kMaxHeight)
+      throw InputError(file_, node.data->line, node.data->column, kTooDeep);
+    Done done{std::move(node.data), node.nodes, node.height};
+    if (node.anchor != YAML::NullAnchor) anchors_[node.anchor] = done;
+    attach(done);
+  }
+  void attach(const Done& done) {
+    if (open_.empty()) {
+      if (!root_) root_ = std::const_pointer_cast<Data>(done.data);
+      return;
+    }
+    Open& parent = open_.back();
+    parent.data->items.push_back(done.data);
+    parent.nodes += done.nodes;
+    parent.height = std::max(parent.height, done.height + 1);
+    if (parent.height > kMaxHeight)
+      throw InputError(file_, parent.data->line, parent.data->column, kTooDeep);
+  }
+
+  const std::string& file_;
+  std::shared_ptr<Data> root_;
+  std::vector<Open> open_;
+  std::unordered_map<YAML::anchor_t, Done> anchors_;
+  std::size_t aliasNodes_ = 0;
+};
+
+/// The tree of the first document in `in` (as YAML::Load reads it).
+std::shared_ptr<const ConfigNode::Data> readTree(std::istream& in, const std::string& file) {
+  TreeBuilder builder(file);
   try {
-    root = YAML::Load(text);
+    YAML::Parser parser(in);
+    parser.HandleNextDocument(builder);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp stops at its depth limit with the message "bad file", which misleads.
     throw InputError(file, e.mark.line + 1, e.mark.column + 1,
@@ -46,8 +149,26 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& file,
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
   }
-  ConfigNode node = fromYaml(root, file, "", label);
+  return builder.root();
+}
+
+}  // namespace
+
+ConfigNode ConfigNode::load(const std::string& file, const std::string& label) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, 0, "cannot read the file");
+  ConfigNode node(std::make_shared<const std::string>(file),
+                  std::make_shared<const std::string>(label), readTree(in, file), "", 0, 0);
   // An empty document is an empty top: its place is the file's start.
+  if (node.line_ == 0) node.line_ = node.column_ = 1;
+  return node;
+}
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& file,
+                             const std::string& label) {
+  std::istringstream in(text);
+  ConfigNode node(std::make_shared<const std::string>(file),
+                  std::make_shared<const std::string>(label), readTree(in, file), "", 0, 0);
   if (node.line_ == 0) node.line_ = node.column_ = 1;
   return node;
 }

@@ -7,7 +7,8 @@ add_executable(relational_tests
   RuleParserTests.cpp
   DocExampleTests.cpp
   BucketIndexTests.cpp
-  FactFileLoaderTests.cpp)
+  FactFileLoaderTests.cpp
+  YamlFactListTests.cpp)
 target_link_libraries(relational_tests PRIVATE relact::relational doctest::doctest)
 target_compile_definitions(relational_tests PRIVATE RELACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME relational.engine COMMAND relational_tests)
