@@ -12,6 +12,9 @@ namespace {
 std::atomic<std::uint64_t> nextIdentity{1};
 
 constexpr std::uint32_t kMaxArity = 0xffff;
+// PendingChange::snapshot of an Add whose tuple was copied to removedIds_ (at `slot`) before the
+// fact changed or went.
+constexpr std::uint32_t kIdsCopied = 0xfffffffeu;
 
 }  // namespace
 
@@ -249,8 +252,18 @@ void RelationalState::recordAdd(SlotId slot) {
 void RelationalState::snapshotPending(SlotId slot) {
   Slot& s = slots_[slot];
   if (s.pendingAdd == kNone) return;
-  changes_[s.pendingAdd].snapshot = static_cast<std::uint32_t>(snapshots_.size());
-  snapshots_.push_back(buildFact(slot));
+  PendingChange& change = changes_[s.pendingAdd];
+  if (hasExtras(slot)) {
+    change.snapshot = static_cast<std::uint32_t>(snapshots_.size());
+    snapshots_.push_back(buildFact(slot));
+  } else {
+    // A plain tuple is all the event needs: its ids, not a Fact with its strings (a token
+    // walked along a chain is added and removed again in each of 10^5 firings of one run).
+    change.slot = static_cast<std::uint32_t>(removedIds_.size());
+    change.arity = s.arity;
+    change.snapshot = kIdsCopied;
+    removedIds_.insert(removedIds_.end(), s.data, s.data + s.arity);
+  }
   s.pendingAdd = kNone;
 }
 
@@ -334,7 +347,9 @@ std::vector<StateChange> RelationalState::takeChanges() {
   batch->starts.reserve(changes_.size() + 1);
   batch->ids.reserve(pendingIds_);
   for (const PendingChange& change : changes_) {
-    if (change.snapshot != kNone) {
+    if (change.snapshot == kIdsCopied) {
+      out.push_back({change.op, {batch, batch->add(removedIds_.data() + change.slot, change.arity)}});
+    } else if (change.snapshot != kNone) {
       out.push_back({change.op, std::move(snapshots_[change.snapshot])});
     } else if (change.op == ChangeOp::Remove) {
       out.push_back({change.op, {batch, batch->add(removedIds_.data() + change.slot, change.arity)}});
