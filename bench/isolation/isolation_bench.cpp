@@ -11,6 +11,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -31,7 +34,12 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::unique_ptr<Kernel> makeKernel(bool isolated) {
+/// How an activity runs: in the kernel's process, isolated with futex wake-ups only, or
+/// isolated with the fast path (kernel.worker_spin_us at its default).
+enum class Mode { InProcess, Futex, FastPath };
+
+std::unique_ptr<Kernel> makeKernel(Mode mode) {
+  const bool isolated = mode != Mode::InProcess;
   KernelOptions o;
   o.loadBundledPlugins = false;
   o.pluginFiles = {NOOP_PLUGIN};
@@ -43,23 +51,59 @@ std::unique_ptr<Kernel> makeKernel(bool isolated) {
   s.kernel.rateHz = 100;
   s.kernel.clock = ClockMode::Lockstep;
   s.kernel.stepBudget = 1.0;  // nothing to log here
+  if (mode == Mode::Futex) s.kernel.workerSpinUs = 0;
   k->load(s);
   return k;
 }
 
-/// Median microseconds of one tick with `activities` Noop instances, the ticks 10 ms apart.
-double tickMicros(bool isolated, int activities, int ticks) {
-  auto k = makeKernel(isolated);
+/// CPU seconds the children of this process (the worker processes) have run so far.
+double childrenCpuSeconds() {
+  double total = 0;
+  const std::string self = std::to_string(getpid());
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    std::string pid = entry.path().filename();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(entry.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream fields(line.substr(close + 2));
+    std::string state, parent;
+    fields >> state >> parent;
+    if (parent != self) continue;
+    std::ifstream schedstat(entry.path() / "schedstat");
+    double ns = 0;
+    schedstat >> ns;  // first field: nanoseconds on a CPU
+    total += ns * 1e-9;
+  }
+  return total;
+}
+
+struct TickCost {
+  double micros = 0;              ///< median tick
+  double childCpuPerSecond = 0;  ///< CPU seconds the worker processes used per wall second
+};
+
+/// Median microseconds of one tick with `activities` Noop instances, the ticks `pause` apart
+/// (0: back to back, as lockstep runs when nothing waits).
+TickCost tickCost(Mode mode, int activities, int ticks, std::chrono::microseconds pause) {
+  auto k = makeKernel(mode);
   for (int i = 0; i < activities; ++i) k->addFact("(Noop n" + std::to_string(i) + ")");
-  k->tick();
+  for (int i = 0; i < 10; ++i) k->tick();  // the worker learns the period
   std::vector<double> samples;
+  const double cpuBefore = childrenCpuSeconds();
+  const double wallBefore = now();
   for (int i = 0; i < ticks; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (pause.count() > 0) std::this_thread::sleep_for(pause);
     double start = now();
     k->tick();
     samples.push_back((now() - start) * 1e6);
   }
-  return median(samples);
+  TickCost cost;
+  cost.childCpuPerSecond = (childrenCpuSeconds() - cpuBefore) / (now() - wallBefore);
+  cost.micros = median(samples);
+  return cost;
 }
 
 /// The floor under any worker process: median microseconds of a bare futex round trip to a
@@ -100,8 +144,8 @@ double bareRoundTripMicros(int trips) {
 
 /// Milliseconds of the tick that starts the first Noop (in process: the instance; isolated:
 /// also the worker process, its plugin and its world).
-double startMillis(bool isolated) {
-  auto k = makeKernel(isolated);
+double startMillis(Mode mode) {
+  auto k = makeKernel(mode);
   k->tick();
   k->addFact("(Noop first)");
   double start = now();
@@ -116,7 +160,7 @@ struct CrashTiming {
 
 /// A step that segfaults (worker:false) or a worker thread that does (worker:true).
 CrashTiming crash(bool worker) {
-  auto k = makeKernel(true);
+  auto k = makeKernel(Mode::FastPath);
   // A first instance starts the worker process, so that the timed tick does not include that.
   k->addFact(worker ? "(FaultyWorker warm)" : "(Faulty warm)");
   k->tick();
@@ -147,18 +191,36 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
   const int ticks = 200;
-  std::printf("isolation benchmark: medians of %d alternating runs, %d ticks each, 100 Hz\n",
-              repeats, ticks);
-  for (int n : {0, 1, 20}) {
-    std::vector<double> local, isolated;
+  std::printf("isolation benchmark: medians of %d alternating runs, %d ticks each\n", repeats,
+              ticks);
+  std::printf("  (isolated: futex = kernel.worker_spin_us 0; fast path = its default, %.0f us;\n"
+              "   the fast path needs 2 CPUs: pinned to one it is the futex)\n",
+              KernelSettings{}.workerSpinUs);
+  struct Row {
+    int activities;
+    std::chrono::microseconds pause;
+  };
+  for (Row row : {Row{0, std::chrono::milliseconds(10)}, Row{1, std::chrono::milliseconds(10)},
+                  Row{20, std::chrono::milliseconds(10)}, Row{1, std::chrono::microseconds(0)}}) {
+    const int n = row.activities;
+    std::vector<double> local, futex, fast, futexCpu, fastCpu;
     for (int r = 0; r < repeats; ++r) {
-      local.push_back(tickMicros(false, n, ticks));
-      isolated.push_back(tickMicros(true, n, ticks));
+      local.push_back(tickCost(Mode::InProcess, n, ticks, row.pause).micros);
+      TickCost f = tickCost(Mode::Futex, n, ticks, row.pause);
+      TickCost p = tickCost(Mode::FastPath, n, ticks, row.pause);
+      futex.push_back(f.micros);
+      futexCpu.push_back(f.childCpuPerSecond);
+      fast.push_back(p.micros);
+      fastCpu.push_back(p.childCpuPerSecond);
     }
-    double a = median(local), b = median(isolated);
-    std::printf("  %2d Noop: tick %8.1f us in process, %8.1f us isolated", n, a, b);
-    if (n > 0) std::printf("  -> %.1f us per isolated activity per tick", (b - a) / n);
-    std::printf("\n");
+    double a = median(local), b = median(futex), c = median(fast);
+    std::printf("  %2d Noop, %s: tick %6.1f us in process, isolated %6.1f us futex, %6.1f us "
+                "fast path\n", n, row.pause.count() ? "100 Hz      " : "back to back", a, b, c);
+    if (n > 0)
+      std::printf("      per isolated activity per tick: futex %5.1f us, fast path %5.1f us "
+                  "(%.1fx); worker CPU %4.1f%% vs %4.1f%% of a core\n",
+                  (b - a) / n, (c - a) / n, (b - a) / std::max(c - a, 0.01),
+                  100 * median(futexCpu), 100 * median(fastCpu));
   }
   std::vector<double> bare;
   for (int r = 0; r < repeats; ++r) bare.push_back(bareRoundTripMicros(ticks));
@@ -166,8 +228,8 @@ int main(int argc, char** argv) {
               median(bare));
   std::vector<double> startLocal, startIsolated;
   for (int r = 0; r < repeats; ++r) {
-    startLocal.push_back(startMillis(false));
-    startIsolated.push_back(startMillis(true));
+    startLocal.push_back(startMillis(Mode::InProcess));
+    startIsolated.push_back(startMillis(Mode::FastPath));
   }
   std::printf("  first activity's tick: %.2f ms in process, %.2f ms isolated (a worker starts)\n",
               median(startLocal), median(startIsolated));

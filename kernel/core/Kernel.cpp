@@ -171,6 +171,7 @@ std::vector<std::string> Kernel::query(const std::string& pattern) const {
 
 void Kernel::tick() {
   changedThisTick_ = false;
+  if (workers_) workers_->announceTick();  // isolated activities get ready for their steps
   handleInterrupts();
   if (interrupts_.quitRequested()) return;
   reloads_.handle();

@@ -22,6 +22,7 @@ ActivityPlacement* Kernel::placementFor(const std::string& type) {
     WorkerLimits limits;
     limits.stepTimeout = scenario_.kernel.stepTimeout;
     limits.memoryMb = scenario_.kernel.workerMemoryMb;
+    limits.spinMicros = scenario_.kernel.workerSpinUs;
     limits.executable = findWorkerExecutable();
     limits.cacheDir = loader_.cacheDir();
     workers_ = std::make_unique<WorkerPlacement>(world_.get(), limits);

@@ -59,7 +59,7 @@ class ScenarioReader {
 
   KernelSettings readKernel(const ConfigNode& node) {
     node.checkKeys({"rate_hz", "clock", "timeout", "max_chain_iterations", "worker_wait",
-                    "step_budget", "step_timeout", "worker_memory_mb"});
+                    "step_budget", "step_timeout", "worker_memory_mb", "worker_spin_us"});
     KernelSettings k;
     if (const ConfigNode rate = node["rate_hz"]) {
       k.rateHz = rate.number();
@@ -75,6 +75,10 @@ class ScenarioReader {
     if (node.has("step_budget")) k.stepBudget = node["step_budget"].number();
     if (node.has("step_timeout")) k.stepTimeout = node["step_timeout"].positive();
     if (node.has("worker_memory_mb")) k.workerMemoryMb = node["worker_memory_mb"].number();
+    if (const ConfigNode spin = node["worker_spin_us"]) {
+      k.workerSpinUs = spin.number();
+      if (!(k.workerSpinUs >= 0 && k.workerSpinUs <= 10000)) spin.mustBe("in [0, 10000]");
+    }
     return k;
   }
 

@@ -32,6 +32,9 @@ struct KernelSettings {
   /// Isolated activities: resident memory of a worker process, in MB, before it is killed;
   /// <= 0: no limit.
   double workerMemoryMb = 2048.0;
+  /// Isolated activities: microseconds the kernel and a worker process busy-wait for each
+  /// other before sleeping (the fast path); 0: futex wake-ups only.
+  double workerSpinUs = 50.0;
 };
 
 /// A scripted change: at a time, or `after` seconds once `when` holds; moves an object, or adds

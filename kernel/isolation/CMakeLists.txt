@@ -1,6 +1,7 @@
 # The worker-process host (docs/isolation.md): the kernel's side (WorkerPlacement, WorkerProcess,
 # RemoteInstance), the shared-memory channel, and relact-worker, the child that hosts a plugin.
 add_library(relact_isolation STATIC
+  CommandWaiter.cpp
   FatalSignalGuard.cpp
   RemoteInstance.cpp
   SharedChannel.cpp

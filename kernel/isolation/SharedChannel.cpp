@@ -85,27 +85,101 @@ bool spinningHelps() {
   return helps;
 }
 
-bool futexWaitChange(std::atomic<std::uint32_t>& word, std::uint32_t seen, double spinMicros,
-                     double timeoutSeconds) {
-  using Clock = std::chrono::steady_clock;
-  if (!spinningHelps()) spinMicros = 0;
-  const auto start = Clock::now();
-  const auto spinUntil = start + std::chrono::duration<double, std::micro>(spinMicros);
-  while (word.load(std::memory_order_acquire) == seen) {
-    if (Clock::now() >= spinUntil) break;
+namespace {
+
+void futexWaitFor(std::atomic<std::uint32_t>& word, std::uint32_t seen, double seconds) {
+  auto ns = static_cast<long long>(seconds * 1e9);
+  timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
+  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT, seen, &ts, nullptr, 0);
+}
+
+void cpuRelax() {
 #if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
 #endif
-  }
-  const auto deadline = start + std::chrono::duration<double>(timeoutSeconds);
+}
+
+bool waitChange(std::atomic<std::uint32_t>& word, std::atomic<std::uint32_t>* sleepers,
+                std::uint32_t seen, double spinMicros, double timeoutSeconds,
+                std::atomic<int>* own, const std::atomic<int>* peer) {
+  const double start = steadySeconds();
+  if (spinMicros > 0 && spinUntilChange(word, seen, start + spinMicros * 1e-6, own, peer))
+    return true;
+  if (sleepers) return sleepOnChange(word, *sleepers, seen, start + timeoutSeconds - steadySeconds());
+  const double deadline = start + timeoutSeconds;
   while (word.load(std::memory_order_acquire) == seen) {
-    auto left = deadline - Clock::now();
-    if (left <= Clock::duration::zero()) return false;
-    auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
-    timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
-    syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAIT, seen, &ts, nullptr, 0);
+    double left = deadline - steadySeconds();
+    if (left <= 0) return false;
+    futexWaitFor(word, seen, left);
   }
   return true;
+}
+
+}  // namespace
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+bool spinUntilChange(const std::atomic<std::uint32_t>& word, std::uint32_t seen,
+                     double untilSeconds, std::atomic<int>* own, const std::atomic<int>* peer) {
+  if (!spinningHelps()) return false;
+  // The clock and the CPU are read every 32 pauses only: a pause takes tens of cycles.
+  for (;;) {
+    for (int i = 0; i < 32; ++i) {
+      if (word.load(std::memory_order_acquire) != seen) return true;
+      cpuRelax();
+    }
+    if (own) {
+      int cpu = sched_getcpu();
+      own->store(cpu, std::memory_order_relaxed);
+      if (peer && peer->load(std::memory_order_relaxed) == cpu)
+        return word.load(std::memory_order_acquire) != seen;
+    }
+    if (steadySeconds() >= untilSeconds) return word.load(std::memory_order_acquire) != seen;
+  }
+}
+
+bool futexWaitChange(std::atomic<std::uint32_t>& word, std::uint32_t seen, double spinMicros,
+                     double timeoutSeconds) {
+  return waitChange(word, nullptr, seen, spinMicros, timeoutSeconds, nullptr, nullptr);
+}
+
+bool publish(std::atomic<std::uint32_t>& word, std::atomic<std::uint32_t>& sleepers,
+             std::uint32_t value) {
+  word.store(value, std::memory_order_seq_cst);
+  if (sleepers.load(std::memory_order_seq_cst) == 0) return false;
+  futexWake(word);
+  return true;
+}
+
+bool sleepOnChange(std::atomic<std::uint32_t>& word, std::atomic<std::uint32_t>& sleepers,
+                   std::uint32_t seen, double timeoutSeconds,
+                   const std::atomic<std::uint32_t>* other, std::uint32_t otherSeen) {
+  const double deadline = steadySeconds() + timeoutSeconds;
+  auto otherChanged = [&] {
+    return other && other->load(std::memory_order_seq_cst) != otherSeen;
+  };
+  for (;;) {
+    if (word.load(std::memory_order_acquire) != seen) return true;
+    double left = deadline - steadySeconds();
+    if (left <= 0) return false;
+    sleepers.fetch_add(1, std::memory_order_seq_cst);
+    // The futex compares the word again in the kernel: a value published after the check
+    // above, by a side that did not see this sleeper yet, is not slept through.
+    if (!otherChanged()) futexWaitFor(word, seen, left);
+    sleepers.fetch_sub(1, std::memory_order_seq_cst);
+    if (otherChanged()) return word.load(std::memory_order_acquire) != seen;
+  }
+}
+
+bool awaitChange(std::atomic<std::uint32_t>& word, std::atomic<std::uint32_t>& sleepers,
+                 std::uint32_t seen, double spinMicros, double timeoutSeconds,
+                 std::atomic<int>* own, const std::atomic<int>* peer) {
+  return waitChange(word, &sleepers, seen, spinMicros, timeoutSeconds, own, peer);
 }
 
 }  // namespace relact::internal

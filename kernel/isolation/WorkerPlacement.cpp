@@ -1,6 +1,7 @@
 #include "isolation/WorkerPlacement.h"
 
 #include <dlfcn.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -28,7 +29,9 @@ ActivityInstance* WorkerPlacement::create(const PlacedType& type, Outcome* out) 
       return nullptr;
     }
     try {
-      process = std::make_shared<WorkerProcess>(type.name, type.loadedFile, world_, limits_);
+      WorkerLimits limits = limits_;
+      limits.workerSpins = limits.spinMicros > 0 && spinningChildren() < spinningChildrenAllowed();
+      process = std::make_shared<WorkerProcess>(type.name, type.loadedFile, world_, limits);
     } catch (const std::exception& e) {
       *out = {false, ERROR, std::string("cannot isolate ") + type.name + ": " + e.what()};
       return nullptr;
@@ -42,6 +45,25 @@ ActivityInstance* WorkerPlacement::create(const PlacedType& type, Outcome* out) 
 
 std::string WorkerPlacement::processFault(ActivityInstance& instance) {
   return static_cast<RemoteInstance&>(instance).processFault();
+}
+
+void WorkerPlacement::announceTick() {
+  for (const auto& [name, process] : processes_)
+    if (process) process->announceTick();
+}
+
+int WorkerPlacement::spinningChildren() const {
+  int n = 0;
+  for (const auto& [name, process] : processes_)
+    if (process && process->limits().workerSpins && process->alive()) ++n;
+  return n;
+}
+
+int WorkerPlacement::spinningChildrenAllowed() {
+  // One CPU stays free of busy-waiting children, for the kernel (and whatever else runs).
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return 0;
+  return CPU_COUNT(&set) - 1;
 }
 
 std::shared_ptr<WorkerProcess> WorkerPlacement::process(const std::string& typeName) const {

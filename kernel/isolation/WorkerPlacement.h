@@ -18,10 +18,17 @@ class WorkerPlacement final : public ActivityPlacement {
 
   ActivityInstance* create(const PlacedType& type, Outcome* out) override;
   std::string processFault(ActivityInstance& instance) override;
+  /// A tick starts: every child granted busy-waiting gets ready for its steps (the fast path).
+  void announceTick();
   /// The live child for a type, or nullptr (for tests and the benchmark).
   std::shared_ptr<WorkerProcess> process(const std::string& typeName) const;
 
  private:
+  /// Live children granted the fast path's busy-waiting, and how many may be: fewer than the
+  /// CPUs this process may use.
+  int spinningChildren() const;
+  static int spinningChildrenAllowed();
+
   World* world_;
   WorkerLimits limits_;
   std::map<std::string, std::shared_ptr<WorkerProcess>> processes_;  ///< by type name

@@ -1,6 +1,7 @@
 #include "isolation/WorkerProcess.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -21,7 +22,6 @@ namespace relact::internal {
 namespace {
 
 constexpr int kChildChannelFd = 3;
-constexpr double kSpinMicros = 60.0;
 
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -49,6 +49,7 @@ WorkerProcess::WorkerProcess(const std::string& typeName, const std::string& plu
   service_ = std::thread([this] { serveRequests(); });
   WireWriter hello;
   hello.pod(WorkerCommand::Hello);
+  hello.pod(limits_.workerSpins ? limits_.spinMicros : 0.0);
   Robot* robot = world_ ? world_->robot() : nullptr;
   hello.boolean(world_ != nullptr);
   hello.boolean(robot != nullptr);
@@ -117,12 +118,17 @@ bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance, Call
   std::memcpy(slot.message, command.bytes().data(), command.bytes().size());
   slot.messageSize = static_cast<std::uint32_t>(command.bytes().size());
   const std::uint32_t seq = slot.posted.load(std::memory_order_relaxed) + 1;
-  slot.posted.store(seq, std::memory_order_release);
-  futexWake(slot.posted);
+  // A child busy-waiting for this command is not woken: it sees the number change.
+  ChannelLayout& layout = channel_.layout();
+  if (limits_.spinMicros > 0) layout.kernelCpu.store(sched_getcpu(), std::memory_order_relaxed);
+  publish(slot.posted, slot.postedSleepers, seq);
   double deadline = -1.0;  // read the clock only when the first wait slice has passed
   double nextMemoryCheck = 0.0;
+  double spin = limits_.spinMicros;
   while (slot.answered.load(std::memory_order_acquire) != seq) {
-    futexWaitChange(slot.answered, seq - 1, kSpinMicros, 0.002);
+    awaitChange(slot.answered, slot.answeredSleepers, seq - 1, spin, 0.002, &layout.kernelCpu,
+                &layout.workerCpu);
+    spin = 0;  // once per call: a long step is slept through
     if (slot.answered.load(std::memory_order_acquire) == seq) break;
     if (!reap()) return false;
     double now = wallNow();
@@ -142,6 +148,15 @@ bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance, Call
   during_ = {nullptr};
   duringInstance_ = 0;
   return true;
+}
+
+void WorkerProcess::announceTick() {
+  if (!limits_.workerSpins || ended_.load(std::memory_order_acquire)) return;
+  ChannelLayout& layout = channel_.layout();
+  layout.tickStartedAt.store(steadySeconds(), std::memory_order_relaxed);
+  layout.tickAnnouncements.fetch_add(1, std::memory_order_seq_cst);
+  if (layout.command.postedSleepers.load(std::memory_order_seq_cst) != 0)
+    futexWake(layout.command.posted);
 }
 
 std::string WorkerProcess::callName(CallName name) {
@@ -272,7 +287,7 @@ void WorkerProcess::serveRequests() {
   WireWriter out;
   double nextCheck = 0.0;
   while (!stopping_.load()) {
-    futexWaitChange(slot.posted, served, 0.0, 0.01);
+    awaitChange(slot.posted, slot.postedSleepers, served, 0.0, 0.01);
     std::uint32_t posted = slot.posted.load(std::memory_order_acquire);
     if (posted == served) {
       double now = wallNow();
@@ -293,8 +308,7 @@ void WorkerProcess::serveRequests() {
     std::memcpy(slot.answer, out.bytes().data(), std::min(out.bytes().size(), slot.kCapacity));
     slot.answerSize = static_cast<std::uint32_t>(std::min(out.bytes().size(), slot.kCapacity));
     served = posted;
-    slot.answered.store(served, std::memory_order_release);
-    futexWake(slot.answered);
+    publish(slot.answered, slot.answeredSleepers, served);
   }
 }
 

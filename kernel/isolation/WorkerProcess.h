@@ -30,6 +30,12 @@ struct WorkerLimits {
   std::string executable;
   /// Folder the child copies its plugin file to before loading it.
   std::string cacheDir;
+  /// The fast path (kernel.worker_spin_us): microseconds either side busy-waits for the other
+  /// before it sleeps in the futex; 0: pure futex wake-ups.
+  double spinMicros = 0.0;
+  /// Whether the child busy-waits too (around the tick it expects next); the placement grants
+  /// that to fewer children than there are CPUs, so that spinning never starves the kernel.
+  bool workerSpins = false;
 };
 
 /// How a worker process ended.
@@ -67,6 +73,9 @@ class WorkerProcess {
   /// Ends a Step command with the robot's state when the world has moved since this child got
   /// it last (a RobotSync code, then the state). Kernel thread only.
   void writeRobotState(WireWriter& command);
+  /// The fast path: a tick starts (kernel thread, before the world's step and the rules), so
+  /// that a child granted busy-waiting wakes now and is awake when the tick's steps come.
+  void announceTick();
   /// Kills the child (SIGKILL); `what` becomes the fault's description.
   void terminate(const std::string& what) { kill(what); }
 

@@ -178,10 +178,9 @@ std::string RequestLine::ask(const WireWriter& request) {
   std::memcpy(slot_.message, request.bytes().data(), request.bytes().size());
   slot_.messageSize = static_cast<std::uint32_t>(request.bytes().size());
   const std::uint32_t seq = slot_.posted.load(std::memory_order_relaxed) + 1;
-  slot_.posted.store(seq, std::memory_order_release);
-  futexWake(slot_.posted);
+  publish(slot_.posted, slot_.postedSleepers, seq);
   while (slot_.answered.load(std::memory_order_acquire) != seq) {
-    futexWaitChange(slot_.answered, seq - 1, 30.0, 0.05);
+    awaitChange(slot_.answered, slot_.answeredSleepers, seq - 1, spinMicros_.load(), 0.05);
     if (slot_.answered.load(std::memory_order_acquire) == seq) break;
     if (getppid() != parentPid_) throw ActivityException("relact-worker: the kernel is gone");
   }
@@ -196,7 +195,7 @@ struct WorkerRuntime::Hosted {
 WorkerRuntime::WorkerRuntime(SharedChannel channel, int parentPid, const ActivityFactory* factory,
                              std::string loadError)
     : channel_(std::move(channel)), requests_(channel_.layout(), parentPid), factory_(factory),
-      loadError_(std::move(loadError)) {}
+      loadError_(std::move(loadError)), waiter_(channel_.layout(), 0.0) {}
 
 WorkerRuntime::~WorkerRuntime() {
   for (auto& [id, hosted] : hosted_)
@@ -208,19 +207,20 @@ int WorkerRuntime::run() {
   std::uint32_t done = 0;
   WireWriter out;
   while (!quit_) {
-    // Spin a little: the kernel steps the instances of one tick one after the other.
-    futexWaitChange(slot.posted, done, 50.0, 0.05);
+    waiter_.wait(done);
     std::uint32_t posted = slot.posted.load(std::memory_order_acquire);
     if (posted == done) continue;
     slot.received.store(posted, std::memory_order_release);
+    waiter_.arrived();
     out.clear();
     WireReader in(slot.message, slot.messageSize);
     execute(in, out);
     std::memcpy(slot.answer, out.bytes().data(), out.bytes().size());
     slot.answerSize = static_cast<std::uint32_t>(out.bytes().size());
     done = posted;
-    slot.answered.store(done, std::memory_order_release);
-    futexWake(slot.answered);
+    // A kernel busy-waiting for the answer is not woken: it sees the number change.
+    publish(slot.answered, slot.answeredSleepers, done);
+    waiter_.answered();
   }
   return 0;
 }
@@ -242,6 +242,9 @@ struct WorkerRuntime::StepFields {
 };
 
 void WorkerRuntime::hello(WireReader& in, WireWriter& out) {
+  double spinMicros = in.pod<double>();
+  waiter_.setSpin(spinMicros);
+  requests_.setSpin(spinMicros);
   bool hasWorld = in.boolean();
   bool hasRobot = in.boolean();
   std::optional<KinematicModel> model;

@@ -2,6 +2,7 @@
 // The child's side of a relact-worker: hosts the instances of one activity type, runs the
 // kernel's commands on its main thread, and gives each instance an ActivityContext and a World
 // that forward to the kernel over the channel (from any of the child's threads).
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -9,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "isolation/CommandWaiter.h"
 #include "isolation/SharedChannel.h"
 #include "isolation/WireFormat.h"
 
@@ -21,10 +23,13 @@ class RequestLine {
       : slot_(layout.request), parentPid_(parentPid) {}
   /// Sends and waits for the answer. Throws ActivityException when the kernel is gone.
   std::string ask(const WireWriter& request);
+  /// The fast path: how long to busy-wait for an answer before sleeping.
+  void setSpin(double micros) { spinMicros_.store(micros); }
 
  private:
   ChannelSlot& slot_;
   int parentPid_;
+  std::atomic<double> spinMicros_{0.0};
   std::mutex mutex_;
 };
 
@@ -78,6 +83,7 @@ class WorkerRuntime {
   std::unique_ptr<World> world_;
   ProxyRobot* robot_ = nullptr;  ///< world_'s robot, when it has one
   std::map<std::uint32_t, std::unique_ptr<Hosted>> hosted_;
+  CommandWaiter waiter_;  ///< no busy-waiting until Hello says so
   bool quit_ = false;
 };
 

@@ -286,3 +286,30 @@ TEST_CASE("Isolated activities see the same SDK: facts, queries, time, interrupt
   CHECK(h.isTrue("(abort Faulty f)"));
   CHECK(h.isTrue("(abort Timer)"));
 }
+
+TEST_CASE("The fast path on or off (kernel.worker_spin_us): the same steps, faults and facts") {
+  // Three worker processes (more than this machine may have CPUs to busy-wait on), several
+  // instances each, a crash among them: the outcome must not depend on how the sides wait.
+  std::vector<std::vector<std::string>> outcomes;
+  for (const char* spin : {"0", "50", "500"}) {
+    CAPTURE(spin);
+    Harness h(std::string("kernel: { rate_hz: 100, step_timeout: 0.3, worker_spin_us: ") + spin +
+                  " }\nplugins: { isolate: [Faulty, FaultyWorker, Timer] }\n",
+              {FAULTY_PLUGIN, TIMER_PLUGIN});
+    h.fact("(Faulty a)");
+    h.fact("(Faulty f){ fault=\"segv\" after=4 }");
+    h.fact("(Faulty b)");
+    h.fact("(FaultyWorker w)");
+    h.fact("(Timer t1){ duration=0.1 }");
+    h.fact("(Timer t2){ duration=0.2 }");
+    CHECK(h.runUntil("(conv Timer t2)", 2.0));
+    CHECK(has(stateFact(h, "(error Faulty f)"), "signal=\"SIGSEGV\""));
+    CHECK(has(stateFact(h, "(error Faulty b)"), "shares its worker process"));
+    CHECK(h.isTrue("(conv FaultyWorker w)"));
+    CHECK(h.isTrue("(conv Timer t1)"));
+    CHECK(h.facts() == replayed(h.timeline()));
+    outcomes.push_back(h.facts());
+  }
+  CHECK(outcomes[0] == outcomes[1]);
+  CHECK(outcomes[0] == outcomes[2]);
+}
