@@ -89,6 +89,7 @@ void Kernel::load(const Scenario& scenario) {
   monitor_.expect(scenario_.goal, scenario_.fail);
   sharing_.configure(scenario_.share, scenario_.kernel.clock == ClockMode::Lockstep);
   applyInitialFacts();
+  guardExit();  // the initial facts' activities start now: exit() in their configure too
   settle();
 }
 

@@ -18,6 +18,7 @@
 #include "core/SharedState.h"
 #include "core/StepWatchdog.h"
 #include "core/TickClock.h"
+#include "isolation/ExitGuard.h"
 #include "isolation/WorkerPlacement.h"
 
 namespace relact::internal {
@@ -168,6 +169,16 @@ class Kernel {
   ActivityPlacement* placementFor(const std::string& type);
   bool isolated(const std::string& type) const;
   void startWatchdog();
+  /// With an emergency exit (relact run, the shell): from now on exit() in a plugin's call ends
+  /// the run as a fatal signal does.
+  void guardExit();
+  /// exit(status) from plugin code during a call, on the calling thread: ends the run as a
+  /// fatal signal does (exitGuard_'s handler).
+  void endRunOnPluginExit(int status);
+  /// Marks the activity the kernel thread is calling, writes the events so far and ends the
+  /// run by options_.emergencyExit with `line` and `exitCode`.
+  [[noreturn]] void endRunFromPlugin(const std::string& who, const std::string& line,
+                                     const std::string& errorMessage, int exitCode);
   /// The watchdog thread's end of a run whose kernel thread is stuck in plugin code.
   [[noreturn]] void takeOverStuckRun(const std::string& stuckIn, double seconds);
 
@@ -197,6 +208,7 @@ class Kernel {
   // world that worker processes read.
   std::unique_ptr<WorkerPlacement> workers_;
   StepWatchdog watchdog_{logger_};
+  std::unique_ptr<ExitGuard> exitGuard_;  ///< exit() in an activity's call (docs/isolation.md)
 };
 
 }  // namespace relact::internal

@@ -44,26 +44,50 @@ void Kernel::startWatchdog() {
     std::string who, what;
     bool inPlugin = onKernelThread && watchdog_.inPlugin(&who, &what);
     std::string signal = signalName(signum) + " (" + strsignal(signum) + ")";
-    std::string line;
-    if (inPlugin) {
-      std::string type = who.substr(1, who.find_first_of(" )") - 1);
-      line = signal + " in " + what + " of " + who +
-             ": the run ended; to survive this, run the type in its own process: --isolate " + type;
-      if (ActivityHost* host = activities_.find(who))
-        host->markError(signal + " in " + what + " ended the kernel's process (isolate " + type +
-                        " to survive it)");
-    } else {
-      line = signal + (onKernelThread ? " in the kernel's own code" : " on an activity's thread") +
-             ": the run ended; --isolate-all runs every activity in its own process";
-    }
-    for (const StateChange& change : state_.takeChanges()) {
-      FactEvent event{time(), change.op, change.fact.text()};
-      for (const FactListener& listener : listeners_) listener(event);
-    }
-    emergencyExitReason() = {line, 128 + signum};
-    options_.emergencyExit();
-    std::_Exit(128 + signum);
+    if (inPlugin)
+      endRunFromPlugin(who, signal + " in " + what + " of " + who, signal + " in " + what,
+                       128 + signum);
+    endRunFromPlugin("",
+                     signal + (onKernelThread ? " in the kernel's own code"
+                                              : " on an activity's thread") +
+                         ": the run ended; --isolate-all runs every activity in its own process",
+                     "", 128 + signum);
   });
+}
+
+void Kernel::guardExit() {
+  if (!options_.emergencyExit || exitGuard_) return;
+  exitGuard_ = std::make_unique<ExitGuard>([this](int status) { endRunOnPluginExit(status); });
+}
+
+void Kernel::endRunOnPluginExit(int status) {
+  // From exit()'s handlers: the kernel's own exit (no plugin call in progress), or one on
+  // another thread than the call's (an activity's worker thread), goes on; a plugin's call's
+  // ends the run as a crash does, with its status.
+  std::string who, what;
+  if (!watchdog_.inPluginOnThisThread(&who, &what)) return;
+  std::string call = "exit(" + std::to_string(status) + ") in " + what;
+  endRunFromPlugin(who, call + " of " + who, call, status);
+}
+
+void Kernel::endRunFromPlugin(const std::string& who, const std::string& line,
+                              const std::string& errorMessage, int exitCode) {
+  std::string message = line;
+  if (!who.empty()) {
+    std::string type = who.substr(1, who.find_first_of(" )") - 1);
+    message += ": the run ended; to survive this, run the type in its own process: --isolate " +
+               type;
+    if (ActivityHost* host = activities_.find(who))
+      host->markError(errorMessage + " ended the kernel's process (isolate " + type +
+                      " to survive it)");
+  }
+  for (const StateChange& change : state_.takeChanges()) {
+    FactEvent event{time(), change.op, change.fact.text()};
+    for (const FactListener& listener : listeners_) listener(event);
+  }
+  emergencyExitReason() = {message, exitCode};
+  options_.emergencyExit();
+  std::_Exit(exitCode);
 }
 
 void Kernel::takeOverStuckRun(const std::string& stuckIn, double seconds) {

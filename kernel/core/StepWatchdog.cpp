@@ -28,6 +28,7 @@ StepWatchdog::~StepWatchdog() {
 void StepWatchdog::enter(const std::string& who, const char* what) {
   who_ = &who;
   what_ = what;
+  callThread_ = pthread_self();
   if (thread_.joinable()) {  // only the watchdog thread reads it
     std::lock_guard<std::mutex> lock(callMutex_);
     callName_.assign(what).append(" of ").append(who);
@@ -67,6 +68,10 @@ void StepWatchdog::report(const std::string& who, const char* what, double secon
 
 void StepWatchdog::guardFatalSignals(FatalSignalGuard::Handler onFatal) {
   if (!fatalSignals_) fatalSignals_ = std::make_unique<FatalSignalGuard>(std::move(onFatal));
+}
+
+bool StepWatchdog::inPluginOnThisThread(std::string* who, std::string* what) const {
+  return inPlugin(who, what) && pthread_equal(callThread_, pthread_self());
 }
 
 bool StepWatchdog::inPlugin(std::string* who, std::string* what) const {

@@ -52,6 +52,8 @@ class StepWatchdog {
   /// For a fatal signal's message: the call into plugin code the kernel thread is in (its
   /// activity's key and "activitySpinnerStep", ...); false when it is in the kernel's own code.
   bool inPlugin(std::string* who, std::string* what) const;
+  /// inPlugin(), and the calling thread is the one that made that call (for exit()).
+  bool inPluginOnThisThread(std::string* who, std::string* what) const;
 
   /// Starts the watchdog thread. `received` counts every interrupt ever requested
   /// (async-signal-safe to bump), `pending` those the kernel thread has not handled yet;
@@ -76,6 +78,7 @@ class StepWatchdog {
   std::atomic<std::uint64_t> callNumber_{0};
   const std::string* who_ = nullptr;  ///< kernel thread only
   const char* what_ = "";             ///< kernel thread only
+  pthread_t callThread_{};            ///< the thread of the call in progress
   std::mutex callMutex_;              ///< guards the copy of the call's name below
   std::string callName_;              ///< "activitySpinnerStep of (X)", for the watchdog thread
   std::map<std::string, Overruns> overruns_;  ///< kernel thread only

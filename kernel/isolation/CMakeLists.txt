@@ -2,6 +2,7 @@
 # RemoteInstance), the shared-memory channel, and relact-worker, the child that hosts a plugin.
 add_library(relact_isolation STATIC
   CommandWaiter.cpp
+  ExitGuard.cpp
   FatalSignalGuard.cpp
   RemoteInstance.cpp
   SharedChannel.cpp

@@ -1,5 +1,6 @@
-// A fatal signal in an in-process activity's code: the run still ends with its final state and
-// events, the activity's error fact, and a line saying which type to isolate (docs/isolation.md).
+// A fatal signal or exit() in an in-process activity's code: the run still ends with its final
+// state and events, the activity's error fact, and a line saying which type to isolate
+// (docs/isolation.md).
 #include <doctest/doctest.h>
 #include <unistd.h>
 
@@ -12,14 +13,15 @@ namespace fs = std::filesystem;
 using relact::test::readFile;
 using relact::test::runRelact;
 
-TEST_CASE("In process: a segfault, abort or SIGFPE in a step writes the final state and events") {
+TEST_CASE("In process: a segfault, abort, SIGFPE or exit() in a step writes the final state and events") {
   struct Case {
     const char* fault;
     const char* signal;
     int exitCode;
   };
   for (Case c :
-       {Case{"segv", "SIGSEGV", 139}, Case{"abort", "SIGABRT", 134}, Case{"fpe", "SIGFPE", 136}}) {
+       {Case{"segv", "SIGSEGV", 139}, Case{"abort", "SIGABRT", 134}, Case{"fpe", "SIGFPE", 136},
+        Case{"exit", "exit(3)", 3}}) {
     CAPTURE(c.fault);
     fs::path dir = fs::temp_directory_path() /
                    ("relact-fatal-" + std::string(c.fault) + "-" + std::to_string(getpid()));
@@ -47,4 +49,28 @@ TEST_CASE("In process: a segfault, abort or SIGFPE in a step writes the final st
     CHECK(log.find("(running Timer bystander)") != std::string::npos);
     fs::remove_all(dir);
   }
+}
+
+TEST_CASE("In process: exit() in configure is the activity's error; the kernel's own exit is not") {
+  fs::path dir = fs::temp_directory_path() / ("relact-exit-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  fs::path scenario = dir / "exit.yaml";
+  std::ofstream(scenario) << "facts: ['(Timer bystander){ duration=0.05 }', '(Faulty f){ "
+                             "fault=\"exit\" in=\"configure\" }']\n";
+  fs::path final = dir / "final.txt";
+  auto r = runRelact({"run", scenario.string(), "--plugin-path",
+                      fs::path(FAULTY_PLUGIN).parent_path().string(), "--quiet",
+                      "--final-state", final.string()});
+  INFO(r.err);
+  CHECK(r.exitCode == 3);
+  CHECK(r.err.find("relact: exit(3) in configure of (Faulty f)") != std::string::npos);
+  CHECK(readFile(final.string()).find("(error Faulty f){ msg=\"exit(3) in configure ended the "
+                                      "kernel's process (isolate Faulty to survive it)\" }") !=
+        std::string::npos);
+  // A run that ends by itself exits as before, its exit handlers finding no plugin call.
+  std::ofstream(scenario) << "facts: ['(Timer t){ duration=0.05 }']\ngoal: '(conv Timer t)'\n";
+  r = runRelact({"run", scenario.string(), "--quiet", "--final-state", final.string()});
+  CHECK(r.exitCode == 0);
+  CHECK(readFile(final.string()).find("(conv Timer t)") != std::string::npos);
+  fs::remove_all(dir);
 }
