@@ -313,3 +313,12 @@ TEST_CASE("The fast path on or off (kernel.worker_spin_us): the same steps, faul
   CHECK(outcomes[0] == outcomes[1]);
   CHECK(outcomes[0] == outcomes[2]);
 }
+
+TEST_CASE("kernel.worker_spin_us out of range is refused with the key's name") {
+  try {
+    Harness h("kernel: { worker_spin_us: -5 }\n", {TIMER_PLUGIN});
+    FAIL("no error");
+  } catch (const std::exception& e) {
+    CHECK(has(e.what(), "kernel.worker_spin_us must be in [0, 10000], not '-5'"));
+  }
+}
