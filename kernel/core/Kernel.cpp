@@ -89,6 +89,7 @@ void Kernel::load(const Scenario& scenario) {
   monitor_.expect(scenario_.goal, scenario_.fail);
   sharing_.configure(scenario_.share, scenario_.kernel.clock == ClockMode::Lockstep);
   applyInitialFacts();
+  guardExit();  // the initial facts' activities start now: exit() in their configure too
   settle();
 }
 
@@ -171,6 +172,7 @@ std::vector<std::string> Kernel::query(const std::string& pattern) const {
 
 void Kernel::tick() {
   changedThisTick_ = false;
+  if (workers_) workers_->announceTick();  // isolated activities get ready for their steps
   handleInterrupts();
   if (interrupts_.quitRequested()) return;
   reloads_.handle();
