@@ -38,9 +38,9 @@ void Kernel::startWatchdog() {
                               takeOverStuckRun(stuckIn, seconds);
                             });
   watchdog_.guardFatalSignals([this](int signum, bool onKernelThread) {
-    // In a signal handler, best effort (FatalSignalGuard): the activity that was being called
-    // gets its error fact, the events and the final state are written, and the user learns
-    // which type to isolate.
+    // On the guard's rescue thread while the faulting thread is parked, best effort
+    // (FatalSignalGuard): the activity that was being called gets its error fact, the events
+    // and the final state are written, and the user learns which type to isolate.
     std::string who, what;
     bool inPlugin = onKernelThread && watchdog_.inPlugin(&who, &what);
     std::string signal = signalName(signum) + " (" + strsignal(signum) + ")";

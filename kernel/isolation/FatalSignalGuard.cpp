@@ -13,6 +13,11 @@ namespace {
 
 FatalSignalGuard* g_guard = nullptr;
 std::atomic<bool> g_handling{false};
+// What the signal handler hands to the rescue thread.
+sem_t g_wake;
+std::atomic<int> g_signum{0};
+std::atomic<bool> g_onKernelThread{false};
+std::atomic<bool> g_retiring{false};
 struct sigaction g_previous[NSIG];
 constexpr std::size_t kAltStackSize = 256 * 1024;
 
@@ -32,6 +37,9 @@ FatalSignalGuard::FatalSignalGuard(Handler handler)
     stack.ss_size = kAltStackSize;
     sigaltstack(&stack, nullptr);
   }
+  sem_init(&g_wake, 0, 0);
+  g_retiring = false;
+  rescuer_ = std::thread([this] { rescue(); });
   g_guard = this;
   struct sigaction action {};
   action.sa_handler = &FatalSignalGuard::onSignal;
@@ -43,6 +51,10 @@ FatalSignalGuard::FatalSignalGuard(Handler handler)
 FatalSignalGuard::~FatalSignalGuard() {
   for (int s : kSignals) sigaction(s, &g_previous[s], nullptr);
   g_guard = nullptr;
+  g_retiring = true;
+  sem_post(&g_wake);
+  rescuer_.join();
+  sem_destroy(&g_wake);
   // The alternate stack belongs to the thread that made the guard; from another one it is
   // left (and leaked) rather than freed under that thread.
   if (altStack_ && pthread_equal(pthread_self(), thread_)) {
@@ -62,8 +74,19 @@ void FatalSignalGuard::onSignal(int signum) {
   }
   restoreDefaults();
   alarm(5);  // a handler stuck on a lock the crash left held must not keep the process alive
-  g_guard->handler_(signum, pthread_equal(pthread_self(), g_guard->thread_) != 0);
-  raise(signum);
+  g_signum = signum;
+  g_onKernelThread = pthread_equal(pthread_self(), g_guard->thread_) != 0;
+  sem_post(&g_wake);
+  for (;;) pause();  // the rescue thread ends the process
+}
+
+void FatalSignalGuard::rescue() {
+  while (sem_wait(&g_wake) != 0) {
+  }
+  if (g_retiring) return;
+  int signum = g_signum;
+  handler_(signum, g_onKernelThread);
+  raise(signum);  // a handler that returns: the default action, as without a guard
 }
 
 EmergencyExitReason& emergencyExitReason() {

@@ -3,13 +3,18 @@
 // SIGFPE, SIGILL or abort() in plugin code would end the run without its final state. While a
 // guard lives, such a signal calls its handler instead, which ends the run cleanly (the events,
 // the final state, one line saying which activity to isolate) and exits with 128 + the signal.
-// Best effort: the handler runs in a signal handler, so it may itself fail when the heap is
-// what broke; a second fault, or 5 s without an end, ends the process by the signal.
+// The signal handler itself only wakes the guard's rescue thread (a semaphore post, which is
+// async-signal-safe) and waits there; the handler runs on the rescue thread, outside signal
+// context, while the faulting thread is parked. Best effort still: the crash may have broken the
+// heap or left a lock held; a second fault, or 5 s without an end, ends the process by the
+// signal (SIGALRM for the timeout).
 #include <pthread.h>
+#include <semaphore.h>
 #include <signal.h>
 
 #include <functional>
 #include <string>
+#include <thread>
 
 namespace relact::internal {
 
@@ -32,9 +37,11 @@ class FatalSignalGuard {
 
  private:
   static void onSignal(int signum);
+  void rescue();
   Handler handler_;
   pthread_t thread_;
   void* altStack_ = nullptr;
+  std::thread rescuer_;
 };
 
 /// What `relact run`'s emergency exit (KernelOptions::emergencyExit) prints and exits with: the

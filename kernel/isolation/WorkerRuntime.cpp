@@ -28,7 +28,8 @@ ProxyRobot::ProxyRobot(RequestLine& line, KinematicModel model)
 RobotState ProxyRobot::state() const {
   // The main thread runs the kernel's commands: within a step, the state the step command
   // brought is the world's. Worker threads run between ticks too, and ask.
-  if (stepState_ && std::this_thread::get_id() == mainThread_) return cached_;
+  // The thread test comes first: stepState_ belongs to the main thread, which writes it.
+  if (std::this_thread::get_id() == mainThread_ && stepState_) return cached_;
   std::string a = line_.ask(requestFor(WorkerRequest::RobotState));
   WireReader in(a.data(), a.size());
   return in.robotState();
