@@ -1,10 +1,12 @@
-// Kernel overhead (issue 3): tick cost with 100 trivial activities in lockstep against an empty
-// kernel in the same run, realtime tick jitter, activity start+stop cycles per second.
-// Usage: kernel_bench [--repeats N] [--jitter-seconds S]
+// Kernel overhead: tick cost with 100 trivial activities in lockstep against an empty kernel in
+// the same run, activity start+stop cycles per second, and the realtime tick jitter of 100
+// activities at 100 Hz in several modes, alternating (docs/realtime.md).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,13 @@
 using namespace relact::internal;
 
 namespace {
+
+const char* kUsage =
+    "usage: kernel_bench [--repeats N] [--jitter-seconds S] [--jitter-repeats N]\n"
+    "                    [--jitter-modes off,fifo,spin,on] [--priority P] [--spin-us US]\n"
+    "                    [--jitter-only]\n"
+    "  modes: off = normal scheduler, sleep only; fifo = SCHED_FIFO + locked memory, sleep only;\n"
+    "         spin = normal scheduler, busy wait; on = SCHED_FIFO + locked memory + busy wait\n";
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -59,26 +68,116 @@ double startStopCyclesPerSecond(int cycles) {
   return cycles / std::max(1e-9, now() - start - emptyTicks);
 }
 
-void jitter(double seconds) {
-  auto k = makeKernel(ClockMode::Realtime);
-  for (int i = 0; i < 100; ++i) k->addFact("(Noop n" + std::to_string(i) + ")");
-  int ticks = static_cast<int>(seconds * 100);
-  for (int i = 0; i < ticks; ++i) k->tick();
-  const TickStatistics& s = k->tickStatistics();
-  std::printf("realtime jitter over %.0f s at 100 Hz, 100 activities (%zu ticks): p50 %.1f us, "
-              "p99 %.1f us, max %.1f us\n",
-              seconds, s.count(), s.quantile(0.5) * 1e6, s.quantile(0.99) * 1e6, s.max() * 1e6);
+struct JitterMode {
+  std::string name;
+  RealtimeSettings realtime;
+};
+
+/// off: the normal scheduler and a plain sleep; fifo: SCHED_FIFO and locked memory; spin: the
+/// busy wait alone; on: both (the default of a realtime run).
+std::vector<JitterMode> jitterModes(const std::string& list, int priority, double spinUs) {
+  std::vector<JitterMode> modes;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    std::size_t end = std::min(list.find(',', begin), list.size());
+    std::string name = list.substr(begin, end - begin);
+    begin = end + 1;
+    bool fifo = name == "fifo" || name == "on", spin = name == "spin" || name == "on";
+    if (!fifo && !spin && name != "off") {
+      std::fprintf(stderr, "kernel_bench: unknown jitter mode '%s' (off, fifo, spin, on)\n",
+                   name.c_str());
+      std::exit(2);
+    }
+    modes.push_back({name, RealtimeSettings{fifo ? priority : 0, fifo, spin ? spinUs * 1e-6 : 0}});
+  }
+  return modes;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  int repeats = 5;
-  double jitterSeconds = 60;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--jitter-seconds")) jitterSeconds = std::atof(argv[++i]);
+double loadAverage() {
+  double load = 0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = 0;
+    std::fclose(f);
   }
+  return load;
+}
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+struct JitterRun {
+  double p50, p99, max, cpu, load, workMax;
+  std::size_t overruns;
+};
+
+/// One realtime run of 100 Noop activities at 100 Hz; lateness in microseconds.
+JitterRun jitter(double seconds, const JitterMode& mode) {
+  KernelOptions o;
+  o.loadBundledPlugins = false;
+  o.pluginFiles = {NOOP_PLUGIN};
+  o.logStream = stderr;  // what the run got (SCHED_FIFO or why not), its summary line
+  Kernel k(o);
+  Scenario s;
+  s.kernel.rateHz = 100;
+  s.kernel.clock = ClockMode::Realtime;
+  s.kernel.realtime = mode.realtime;
+  k.load(s);
+  for (int i = 0; i < 100; ++i) k.addFact("(Noop n" + std::to_string(i) + ")");
+  int ticks = static_cast<int>(seconds * 100);
+  double loadBefore = loadAverage(), wall = now(), cpu = threadCpuSeconds();
+  for (int i = 0; i < ticks; ++i) k.tick();
+  cpu = (threadCpuSeconds() - cpu) / (now() - wall);
+  const TickStatistics& st = k.tickStatistics();
+  return {st.quantile(0.5) * 1e6,
+          st.quantile(0.99) * 1e6,
+          st.max() * 1e6,
+          cpu * 100,
+          (loadBefore + loadAverage()) / 2,
+          k.tickWorkStatistics().max() * 1e6,
+          st.overruns()};
+}
+
+void printJitter(const char* label, const std::string& mode, const JitterRun& r) {
+  std::printf(
+      "%-7s %-5s p50 %8.1f us  p99 %8.1f us  max %8.1f us  overruns %zu  CPU %5.1f %%  "
+      "load %.1f  (tick work max %.1f us)\n",
+      label, mode.c_str(), r.p50, r.p99, r.max, r.overruns, r.cpu, r.load, r.workMax);
+  std::fflush(stdout);
+}
+
+void jitterRuns(double seconds, int repeats, const std::vector<JitterMode>& modes) {
+  std::printf(
+      "realtime jitter: 100 Noop activities at 100 Hz, %.0f s (%d ticks) per run, modes "
+      "alternating, %d runs each\n",
+      seconds, static_cast<int>(seconds * 100), repeats);
+  std::vector<std::vector<JitterRun>> runs(modes.size());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      runs[m].push_back(jitter(seconds, modes[m]));
+      printJitter(("run " + std::to_string(r + 1)).c_str(), modes[m].name, runs[m].back());
+    }
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    auto pick = [&](auto field) {
+      std::vector<double> v;
+      for (const JitterRun& run : runs[m]) v.push_back(field(run));
+      return median(v);
+    };
+    JitterRun med{pick([](const JitterRun& x) { return x.p50; }),
+                  pick([](const JitterRun& x) { return x.p99; }),
+                  pick([](const JitterRun& x) { return x.max; }),
+                  pick([](const JitterRun& x) { return x.cpu; }),
+                  pick([](const JitterRun& x) { return x.load; }),
+                  pick([](const JitterRun& x) { return x.workMax; }),
+                  static_cast<std::size_t>(
+                      pick([](const JitterRun& x) { return static_cast<double>(x.overruns); }))};
+    printJitter("median", modes[m].name, med);
+  }
+}
+
+void lockstepBenchmarks(int repeats) {
   std::vector<double> empty, hundred, cycles;
   for (int r = 0; r < repeats; ++r) {  // alternate A and B
     empty.push_back(tickMicros(0, 20000));
@@ -87,10 +186,44 @@ int main(int argc, char** argv) {
   }
   double e = median(empty), h = median(hundred);
   std::printf("lockstep tick, empty kernel:        %8.2f us  (%.0f ticks/s)\n", e, 1e6 / e);
-  std::printf("lockstep tick, 100 Noop activities: %8.2f us  (%.0f ticks/s); overhead %.2f us "
-              "per tick, %.3f us per activity\n",
-              h, 1e6 / h, h - e, (h - e) / 100);
+  std::printf(
+      "lockstep tick, 100 Noop activities: %8.2f us  (%.0f ticks/s); overhead %.2f us "
+      "per tick, %.3f us per activity\n",
+      h, 1e6 / h, h - e, (h - e) / 100);
   std::printf("activity start+stop cycles:         %8.0f per second\n", median(cycles));
-  if (jitterSeconds > 0) jitter(jitterSeconds);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 5, jitterRepeats = 1, priority = RealtimeSettings{}.priority;
+  double jitterSeconds = 60, spinUs = RealtimeSettings{}.spinSeconds * 1e6;
+  std::string modes = "on";
+  bool lockstep = true;
+  for (int i = 1; i < argc; ++i) {
+    const bool value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--jitter-only"))
+      lockstep = false;
+    else if (value && !std::strcmp(argv[i], "--repeats"))
+      repeats = std::atoi(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--jitter-seconds"))
+      jitterSeconds = std::atof(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--jitter-repeats"))
+      jitterRepeats = std::atoi(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--jitter-modes"))
+      modes = argv[++i];
+    else if (value && !std::strcmp(argv[i], "--priority"))
+      priority = std::atoi(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--spin-us"))
+      spinUs = std::atof(argv[++i]);
+    else {
+      std::fprintf(stderr, "kernel_bench: unknown argument '%s'\n%s", argv[i], kUsage);
+      return 2;
+    }
+  }
+  if (lockstep) lockstepBenchmarks(repeats);
+  if (jitterSeconds > 0)
+    jitterRuns(jitterSeconds, std::max(1, jitterRepeats), jitterModes(modes, priority, spinUs));
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "cli/ScenarioOptions.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "common/InputError.h"
 
@@ -29,6 +30,14 @@ Scenario scenarioWithOverrides(const CommandLine& cl) {
     } catch (const std::exception&) {
       throw UsageError("--timeout needs a number of seconds, not '" + cl.value("timeout") + "'");
     }
+  }
+  if (cl.has("realtime-priority")) {
+    const std::string p = cl.value("realtime-priority");
+    char* end = nullptr;
+    const long priority = std::strtol(p.c_str(), &end, 10);
+    if (p.empty() || *end || priority < 0 || priority > 99)
+      throw UsageError("--realtime-priority must be an integer in [0, 99], not '" + p + "'");
+    s.kernel.realtime.priority = static_cast<int>(priority);
   }
   return s;
 }

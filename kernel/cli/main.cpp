@@ -27,6 +27,8 @@ const char* kUsage =
     "                                           worker processes: docs/isolation.md)\n"
     "                           [--record FILE.mcap | --no-record]  (default with --out:\n"
     "                                           OUT/run.mcap; docs/viewer.md)\n"
+    "                           [--realtime-priority P]  (realtime clock: SCHED_FIFO priority,\n"
+    "                                           default 80, 0 = normal scheduler; docs/realtime.md)\n"
     "  relact check SCENARIO.yaml [--plugin-path DIR]...   validate only\n"
     "  relact plugins [--plugin-path DIR]...               list activity types and their files\n"
     "  relact shell SCENARIO.yaml [--clock realtime|lockstep] [--timeout S] [--events FILE.jsonl]\n"
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
     CommandLine cl = parseCommandLine(
         argc, argv,
         {"clock", "timeout", "events", "final-state", "plugin-path", "out", "dir", "hide", "show",
-         "solver", "episodes", "seed", "budget-ms", "rollouts", "isolate", "record", "at", "port"},
+         "solver", "episodes", "seed", "budget-ms", "rollouts", "isolate", "record", "at", "port",
+         "realtime-priority"},
         {"quiet", "threaded", "no-watch", "trace", "json", "isolate-all", "no-record", "live"});
     if (cl.command == "run") return runCommand(cl);
     if (cl.command == "check") return checkCommand(cl);

@@ -8,12 +8,15 @@ add_library(relact_kernel STATIC
   Logger.cpp
   PluginLibrary.cpp
   PlannerActivity.cpp
+  RealtimeReport.cpp
+  RealtimeScheduling.cpp
   PluginLoader.cpp
   PluginReloader.cpp
   ReloadCoordinator.cpp
   RunMonitor.cpp
   KernelCheck.cpp
   KernelIsolation.cpp
+  KernelRealtime.cpp
   KernelRecorder.cpp
   Scenario.cpp
   ScenarioWarnings.cpp
@@ -21,7 +24,8 @@ add_library(relact_kernel STATIC
   ShareSection.cpp
   SharedState.cpp
   StepWatchdog.cpp
-  TickClock.cpp)
+  TickClock.cpp
+  TickStatistics.cpp)
 add_library(relact::kernel ALIAS relact_kernel)
 relact_kernel_include_root(relact_kernel core)
 target_link_libraries(relact_kernel PUBLIC

@@ -76,6 +76,7 @@ KernelServices Kernel::servicesFor(const ActivityType& type) {
 void Kernel::load(const Scenario& scenario) {
   scenario_ = scenario;
   clock_.configure(scenario_.kernel.rateHz, scenario_.kernel.clock);
+  clock_.configureRealtime(scenario_.kernel.realtime, &logger_);
   if (scenario_.world) {
     std::unique_ptr<SimWorld> sim = SimWorld::create(*scenario_.world);
     for (const std::string& w : sim->warnings()) logger_.warning("world", w);
@@ -176,6 +177,7 @@ void Kernel::tick() {
   reloads_.handle();
   waitForWorkersInLockstep();
   clock_.advance();
+  reportTickLateness();
   advanceWorld();
   events_.fireDue(time());
   sharing_.exchange();
@@ -294,6 +296,7 @@ RunResult Kernel::run(double timeout) {
 }
 
 void Kernel::shutdown() {
+  logTickLatenessSummary();
   activities_.stopAll();
   sharing_.stop();
   workers_.reset();  // the worker processes quit (a later activity starts a fresh one)

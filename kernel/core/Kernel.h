@@ -144,6 +144,8 @@ class Kernel {
   double dt() const { return clock_.dt(); }
   std::uint64_t ticks() const { return clock_.ticks(); }
   const TickStatistics& tickStatistics() const { return clock_.statistics(); }
+  /// Realtime: how long each tick's work took (the lateness's other half).
+  const TickStatistics& tickWorkStatistics() const { return clock_.workStatistics(); }
 
  private:
   void loadPlugins();
@@ -168,6 +170,9 @@ class Kernel {
   ActivityPlacement* placementFor(const std::string& type);
   bool isolated(const std::string& type) const;
   void startWatchdog();
+  /// Realtime runs (KernelRealtime.cpp): the (tick_lateness) fact, the summary line at the end.
+  void reportTickLateness();
+  void logTickLatenessSummary();
   /// The watchdog thread's end of a run whose kernel thread is stuck in plugin code.
   [[noreturn]] void takeOverStuckRun(const std::string& stuckIn, double seconds);
 
@@ -193,6 +198,7 @@ class Kernel {
   InterruptRequests interrupts_;
   bool changedThisTick_ = false;
   bool chainErrorReported_ = false;
+  bool latenessSummaryLogged_ = false;
   // Isolation and the watchdog (docs/isolation.md). Declared last: destroyed first, before the
   // world that worker processes read.
   std::unique_ptr<WorkerPlacement> workers_;

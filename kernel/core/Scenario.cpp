@@ -59,7 +59,7 @@ class ScenarioReader {
 
   KernelSettings readKernel(const ConfigNode& node) {
     node.checkKeys({"rate_hz", "clock", "timeout", "max_chain_iterations", "worker_wait",
-                    "step_budget", "step_timeout", "worker_memory_mb"});
+                    "step_budget", "step_timeout", "worker_memory_mb", "realtime"});
     KernelSettings k;
     if (const ConfigNode rate = node["rate_hz"]) {
       k.rateHz = rate.number();
@@ -75,7 +75,21 @@ class ScenarioReader {
     if (node.has("step_budget")) k.stepBudget = node["step_budget"].number();
     if (node.has("step_timeout")) k.stepTimeout = node["step_timeout"].positive();
     if (node.has("worker_memory_mb")) k.workerMemoryMb = node["worker_memory_mb"].number();
+    if (node.has("realtime")) k.realtime = readRealtime(node["realtime"]);
     return k;
+  }
+
+  RealtimeSettings readRealtime(const ConfigNode& node) {
+    RealtimeSettings r;
+    if (node.isScalar()) {  // `realtime: false`: the normal scheduler, no locking, sleep only
+      if (!node.boolean()) r = RealtimeSettings{0, false, 0.0};
+      return r;
+    }
+    node.checkKeys({"priority", "lock_memory", "spin_us"});
+    if (node.has("priority")) r.priority = node["priority"].integer(0, 99);
+    if (node.has("lock_memory")) r.lockMemory = node["lock_memory"].boolean();
+    if (node.has("spin_us")) r.spinSeconds = node["spin_us"].nonNegative() * 1e-6;
+    return r;
   }
 
   void readPlugins(const ConfigNode& node, Scenario& s) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/RealtimeSettings.h"
 #include "relational/Fact.h"
 #include "relational/RuleSet.h"
 #include "share/ShareSettings.h"
@@ -32,6 +33,8 @@ struct KernelSettings {
   /// Isolated activities: resident memory of a worker process, in MB, before it is killed;
   /// <= 0: no limit.
   double workerMemoryMb = 2048.0;
+  /// Realtime clock only: SCHED_FIFO, locked memory, the busy wait (docs/realtime.md).
+  RealtimeSettings realtime;
 };
 
 /// A scripted change: at a time, or `after` seconds once `when` holds; moves an object, or adds

@@ -143,7 +143,7 @@ TEST_SUITE("config.messages") {
         {"unknown key", FileKind::Scenario, "name: x\nkernel:\n  rate_hz: 10\n  colour: red\n", 4,
          3,
          "kernel has an unknown key 'colour' (expected one of: clock, max_chain_iterations, "
-         "rate_hz, step_budget, step_timeout, timeout, worker_memory_mb, worker_wait)"},
+         "rate_hz, realtime, step_budget, step_timeout, timeout, worker_memory_mb, worker_wait)"},
         {"unknown key", FileKind::World, "world:\n  gravity: -9.81\n  colour: red\n", 3, 3,
          "world has an unknown key 'colour' (expected one of: contact, floor, gravity, objects, "
          "robot, simulation)"},
