@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "core/Kernel.h"
+#include "core/RealtimeScheduling.h"
+#include "core/WallClock.h"
 
 using namespace relact::internal;
 
@@ -18,10 +20,12 @@ namespace {
 
 const char* kUsage =
     "usage: kernel_bench [--repeats N] [--jitter-seconds S] [--jitter-repeats N]\n"
-    "                    [--jitter-modes off,fifo,spin,on] [--priority P] [--spin-us US]\n"
+    "                    [--jitter-modes off,fifo,spin,on,floor (on:US, spin:US)] [--priority P] "
+    "[--spin-us US]\n"
     "                    [--jitter-only]\n"
     "  modes: off = normal scheduler, sleep only; fifo = SCHED_FIFO + locked memory, sleep only;\n"
-    "         spin = normal scheduler, busy wait; on = SCHED_FIFO + locked memory + busy wait\n";
+    "         spin = normal scheduler, busy wait; on = SCHED_FIFO + locked memory + busy wait;\n"
+    "         floor = no kernel: the longest stall of a FIFO busy wait in each period\n";
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -30,6 +34,13 @@ double now() {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+/// The median; of an even count, the mean of the two middle values.
+double middle(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 std::unique_ptr<Kernel> makeKernel(ClockMode clock) {
@@ -82,13 +93,21 @@ std::vector<JitterMode> jitterModes(const std::string& list, int priority, doubl
     std::size_t end = std::min(list.find(',', begin), list.size());
     std::string name = list.substr(begin, end - begin);
     begin = end + 1;
-    bool fifo = name == "fifo" || name == "on", spin = name == "spin" || name == "on";
+    double modeSpinUs = spinUs;  // "on:1000": this mode busy-waits 1000 µs
+    if (std::size_t colon = name.find(':'); colon != std::string::npos) {
+      modeSpinUs = std::atof(name.c_str() + colon + 1);
+      name = name.substr(0, colon);
+    }
+    bool fifo = name == "fifo" || name == "on" || name == "floor";
+    bool spin = name == "spin" || name == "on";
     if (!fifo && !spin && name != "off") {
-      std::fprintf(stderr, "kernel_bench: unknown jitter mode '%s' (off, fifo, spin, on)\n",
+      std::fprintf(stderr, "kernel_bench: unknown jitter mode '%s' (off, fifo, spin, on, floor)\n",
                    name.c_str());
       std::exit(2);
     }
-    modes.push_back({name, RealtimeSettings{fifo ? priority : 0, fifo, spin ? spinUs * 1e-6 : 0}});
+    modes.push_back(
+        {spin && modeSpinUs != spinUs ? name + ":" + std::to_string(int(modeSpinUs)) : name,
+         RealtimeSettings{fifo ? priority : 0, fifo, spin ? modeSpinUs * 1e-6 : 0}});
   }
   return modes;
 }
@@ -113,8 +132,41 @@ struct JitterRun {
   std::size_t overruns;
 };
 
+/// What no wait can beat: in every 10 ms period the thread busy-waits 5 ms at the same FIFO
+/// priority (half a core: below the 95 % that Linux grants realtime tasks) and records the
+/// longest stretch in which it did not run (interrupts, the hypervisor). In microseconds.
+JitterRun machineFloor(double seconds, const JitterMode& mode) {
+  RealtimeScheduling scheduling(mode.realtime);
+  for (const std::string& w : scheduling.warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  TickStatistics gaps;
+  const std::int64_t period = 10000000, window = 5000000;
+  const int periods = static_cast<int>(seconds * 100);
+  double loadBefore = loadAverage(), wall = now(), cpu = threadCpuSeconds();
+  const std::int64_t start = monotonicNanoseconds() + period;
+  for (int i = 0; i < periods; ++i) {
+    const std::int64_t from = start + i * period;
+    timespec until{static_cast<time_t>(from / 1000000000), static_cast<long>(from % 1000000000)};
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+    std::int64_t last = monotonicNanoseconds(), longest = 0;
+    for (std::int64_t t = last; t < from + window; t = monotonicNanoseconds()) {
+      longest = std::max(longest, t - last);
+      last = t;
+    }
+    gaps.record(static_cast<double>(longest) * 1e-9);
+  }
+  cpu = (threadCpuSeconds() - cpu) / (now() - wall);
+  return {gaps.quantile(0.5) * 1e6,
+          gaps.quantile(0.99) * 1e6,
+          gaps.max() * 1e6,
+          cpu * 100,
+          (loadBefore + loadAverage()) / 2,
+          0,
+          0};
+}
+
 /// One realtime run of 100 Noop activities at 100 Hz; lateness in microseconds.
 JitterRun jitter(double seconds, const JitterMode& mode) {
+  if (mode.name == "floor") return machineFloor(seconds, mode);
   KernelOptions o;
   o.loadBundledPlugins = false;
   o.pluginFiles = {NOOP_PLUGIN};
@@ -142,7 +194,7 @@ JitterRun jitter(double seconds, const JitterMode& mode) {
 
 void printJitter(const char* label, const std::string& mode, const JitterRun& r) {
   std::printf(
-      "%-7s %-5s p50 %8.1f us  p99 %8.1f us  max %8.1f us  overruns %zu  CPU %5.1f %%  "
+      "%-7s %-8s p50 %8.1f us  p99 %8.1f us  max %8.1f us  overruns %zu  CPU %5.1f %%  "
       "load %.1f  (tick work max %.1f us)\n",
       label, mode.c_str(), r.p50, r.p99, r.max, r.overruns, r.cpu, r.load, r.workMax);
   std::fflush(stdout);
@@ -163,7 +215,7 @@ void jitterRuns(double seconds, int repeats, const std::vector<JitterMode>& mode
     auto pick = [&](auto field) {
       std::vector<double> v;
       for (const JitterRun& run : runs[m]) v.push_back(field(run));
-      return median(v);
+      return middle(v);
     };
     JitterRun med{pick([](const JitterRun& x) { return x.p50; }),
                   pick([](const JitterRun& x) { return x.p99; }),
