@@ -47,6 +47,7 @@ add_test(NAME kernel.core COMMAND kernel_tests)
 # Realtime runs (docs/realtime.md): about 3 s of wall-clock ticking.
 add_executable(realtime_tests main.cpp RealtimeTests.cpp)
 target_link_libraries(realtime_tests PRIVATE relact::kernel doctest::doctest)
-target_compile_definitions(realtime_tests PRIVATE RELACT_BINARY="$<TARGET_FILE:relact>")
+target_compile_definitions(realtime_tests PRIVATE RELACT_BINARY="$<TARGET_FILE:relact>"
+  SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(realtime_tests relact)
 add_test(NAME kernel.realtime COMMAND realtime_tests)

@@ -113,6 +113,22 @@ TEST_CASE("kernel.realtime: the defaults, a map of settings, false, and bad valu
         std::string::npos);
 }
 
+TEST_CASE("docs/realtime.md: the settings example loads and shows the defaults") {
+  std::string doc = readFile(std::string(SOURCE_DIR) + "/docs/realtime.md");
+  const std::string open = "```yaml\nkernel:\n";
+  auto begin = doc.find(open);
+  REQUIRE(begin != std::string::npos);
+  begin += 8;  // past "```yaml\n"
+  auto end = doc.find("```", begin);
+  REQUIRE(end != std::string::npos);
+  Scenario s = scenarioOf(doc.substr(begin, end - begin));
+  CHECK(s.kernel.clock == ClockMode::Realtime);
+  const RealtimeSettings defaults;
+  CHECK(s.kernel.realtime.priority == defaults.priority);
+  CHECK(s.kernel.realtime.lockMemory == defaults.lockMemory);
+  CHECK(s.kernel.realtime.spinSeconds == doctest::Approx(defaults.spinSeconds));
+}
+
 TEST_CASE("tick statistics: quantiles to the microsecond, the exact max, overruns, recent max") {
   TickStatistics s;
   s.setOverrunThreshold(0.010);
