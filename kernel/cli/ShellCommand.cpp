@@ -66,6 +66,9 @@ int shellCommand(const CommandLine& cl) {
     Kernel kernel(options);
     kernel.logger().setSink([&output](const std::string& line) { output.post(stderr, line); });
     TimelineFilter filter;
+    // The realtime jitter report changes every second: it would flood what the user reads
+    // (`show (tick_lateness)` prints it; docs/realtime.md).
+    filter.hide(parseFact("(tick_lateness)", "shell"));
     kernel.addListener([&](const FactEvent& e) {
       if (events) events->write(e);
       const Fact fact = parseFact(e.fact, "kernel event");  // the kernel's own text: valid

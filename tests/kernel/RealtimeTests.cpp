@@ -211,12 +211,19 @@ namespace {
 struct ChildRun {
   int exitCode = -1;
   std::string err;
+  std::string out;
 };
 
 /// `relact run SCENARIO ARGS... --quiet`; `denied`: as a user without realtime permissions.
-ChildRun runRelact(const std::string& scenario, std::vector<std::string> args, bool denied) {
-  std::string err = temp("run.err");
-  std::vector<std::string> words = {RELACT_BINARY, "run", scenario, "--quiet"};
+/// With `input`, `relact shell SCENARIO ARGS...` reading it, and its stdout in the result.
+ChildRun runRelact(const std::string& scenario, std::vector<std::string> args, bool denied,
+                   const std::string& input = "") {
+  std::string err = temp("run.err"), out = temp("run.out"), in = writeTemp("run.in", input);
+  std::vector<std::string> words = {RELACT_BINARY};
+  if (input.empty())
+    words.insert(words.end(), {"run", scenario, "--quiet"});
+  else
+    words.insert(words.end(), {"shell", scenario});
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
@@ -234,14 +241,18 @@ ChildRun runRelact(const std::string& scenario, std::vector<std::string> args, b
       prctl(PR_CAPBSET_DROP, 14 /* CAP_IPC_LOCK */, 0, 0, 0);
     }
     int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int i = open(in.c_str(), O_RDONLY);
     dup2(e, 2);
+    dup2(o, 1);
+    dup2(i, 0);
     execv(argv[0], argv.data());
     _exit(127);
   }
   int status = 0;
   waitpid(child, &status, 0);
-  ChildRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err)};
-  fs::remove(err);
+  ChildRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(err), readFile(out)};
+  for (const std::string& f : {err, out, in}) fs::remove(f);
   return r;
 }
 
@@ -279,5 +290,13 @@ TEST_CASE("--realtime-priority 0 keeps the normal scheduler without a warning; b
   CHECK(bad.exitCode == 2);
   CHECK(bad.err.find("--realtime-priority must be an integer in [0, 99], not 'high'") !=
         std::string::npos);
+  fs::remove(scenario);
+}
+
+TEST_CASE("relact shell starts with (tick_lateness) hidden from the timeline") {
+  std::string scenario = writeTemp("shell.yaml", "kernel: { rate_hz: 100 }\n");
+  ChildRun r = runRelact(scenario, {}, false, "hide\nquit\n");
+  INFO(r.out, r.err);
+  CHECK(r.out.find("hidden: (tick_lateness)") != std::string::npos);
   fs::remove(scenario);
 }
