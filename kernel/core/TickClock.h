@@ -41,8 +41,6 @@ class TickClock {
   TickStatistics& statistics() { return statistics_; }
   /// Realtime: how long each tick's work took, from its start to the next tick's wait.
   const TickStatistics& workStatistics() const { return work_; }
-  /// The scheduling of a realtime run once it started; nullptr before and in lockstep.
-  const RealtimeScheduling* scheduling() const { return scheduling_.get(); }
 
  private:
   void startRealtime();
