@@ -145,6 +145,8 @@ class Kernel {
   double dt() const { return clock_.dt(); }
   std::uint64_t ticks() const { return clock_.ticks(); }
   const TickStatistics& tickStatistics() const { return clock_.statistics(); }
+  /// Realtime: how long each tick's work took (the lateness's other half).
+  const TickStatistics& tickWorkStatistics() const { return clock_.workStatistics(); }
 
  private:
   void loadPlugins();
@@ -179,6 +181,9 @@ class Kernel {
   /// run by options_.emergencyExit with `line` and `exitCode`.
   [[noreturn]] void endRunFromPlugin(const std::string& who, const std::string& line,
                                      const std::string& errorMessage, int exitCode);
+  /// Realtime runs (KernelRealtime.cpp): the (tick_lateness) fact, the summary line at the end.
+  void reportTickLateness();
+  void logTickLatenessSummary();
   /// The watchdog thread's end of a run whose kernel thread is stuck in plugin code.
   [[noreturn]] void takeOverStuckRun(const std::string& stuckIn, double seconds);
 
@@ -204,6 +209,7 @@ class Kernel {
   InterruptRequests interrupts_;
   bool changedThisTick_ = false;
   bool chainErrorReported_ = false;
+  bool latenessSummaryLogged_ = false;
   // Isolation and the watchdog (docs/isolation.md). Declared last: destroyed first, before the
   // world that worker processes read.
   std::unique_ptr<WorkerPlacement> workers_;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/RealtimeSettings.h"
 #include "relational/Fact.h"
 #include "relational/RuleSet.h"
 #include "share/ShareSettings.h"
@@ -35,6 +36,8 @@ struct KernelSettings {
   /// Isolated activities: microseconds the kernel and a worker process busy-wait for each
   /// other before sleeping (the fast path); 0: futex wake-ups only.
   double workerSpinUs = 50.0;
+  /// Realtime clock only: SCHED_FIFO, locked memory, the busy wait (docs/realtime.md).
+  RealtimeSettings realtime;
 };
 
 /// A scripted change: at a time, or `after` seconds once `when` holds; moves an object, or adds
