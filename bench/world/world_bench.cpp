@@ -117,10 +117,13 @@ double threadCpuSeconds() {
 /// Simulated seconds per wall second and per CPU second of this thread (on a loaded machine
 /// the second is what a free core would give).
 /// The shipped blocks world (configs/world/blocks.yaml) when count < 0.
-std::pair<double, double> runBlocks(int count, double seconds) {
+std::pair<double, double> runBlocks(int count, double seconds,
+                                    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::TranslationAndBall) {
   const std::string scene = std::string(RELACT_ROBOTS_DIR) + "/../world/blocks.yaml";
-  auto world = SimWorld::create(count >= 0 ? blocksSpec(count)
-                                           : parseWorldSpec(YAML::LoadFile(scene)["world"], scene));
+  WorldSpec spec =
+      count >= 0 ? blocksSpec(count) : parseWorldSpec(YAML::LoadFile(scene)["world"], scene);
+  spec.simulation.freeObjectMobilizer = mobilizer;
+  auto world = SimWorld::create(spec);
   const auto start = std::chrono::steady_clock::now();
   const double cpuStart = threadCpuSeconds();
   for (double t = kTick; t <= seconds + 1e-9; t += kTick) {
@@ -252,6 +255,13 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 7;
   const double seconds = argc > 2 ? std::atof(argv[2]) : 5.0;
+  if (argc > 3 && std::string(argv[3]) == "blocks-yaml") {  // the shipped scene alone (profiling)
+    const bool old = argc > 4 && std::string(argv[4]) == "free";
+    for (int r = 0; r < rounds; ++r)
+      std::printf("blocks.yaml: %.1f x (CPU)\n",
+                  runBlocks(-1, seconds, old ? FreeObjectMobilizer::Free : FreeObjectMobilizer::TranslationAndBall).second);
+    return 0;
+  }
   if (argc > 3 && std::string(argv[3]) == "free-objects") {  // that part alone
     benchFreeObjects(rounds, seconds);
     return 0;

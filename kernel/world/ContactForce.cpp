@@ -31,23 +31,42 @@ void groupPairs(ContactData& data) {
   }
 }
 
-ContactForce::ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const ContactData& data)
-    : matter_(matter), data_(data) {}
+SimTK::Vec3 boundingHalfExtent(const relact::Shape& s) {
+  switch (s.type) {
+    case relact::ShapeType::Box:
+      return SimTK::Vec3(s.size.x(), s.size.y(), s.size.z()) / 2;
+    case relact::ShapeType::Sphere:
+      return SimTK::Vec3(s.radius);
+    case relact::ShapeType::Cylinder:
+      return SimTK::Vec3(s.radius, s.radius, s.length / 2);
+    case relact::ShapeType::Capsule:
+      return SimTK::Vec3(s.radius, s.radius, s.length / 2 + s.radius);
+  }
+  return SimTK::Vec3(s.radius);
+}
 
-void ContactForce::record(const std::string& a, const std::string& b, double depth,
-                          const SimTK::Vec3& point) const {
-  const Eigen::Vector3d at(point[0], point[1], point[2]);
-  for (relact::ContactInfo& c : data_.touching) {
-    if (c.bodyA == a && c.bodyB == b) {
-      if (depth > c.depth) {
-        c.depth = depth;
-        c.point = at;
-      }
-      return;
+std::vector<relact::ContactInfo> contactInfos(const ContactData& data,
+                                              const std::vector<ContactTouch>& touching) {
+  std::vector<relact::ContactInfo> out;
+  for (const ContactTouch& t : touching) {
+    const ContactPair& pair = data.pairs[t.pair];
+    const std::string& a = data.spheres[pair.sphere].owner;
+    const std::string& b = data.shapes[pair.shape].name;
+    const Eigen::Vector3d at(t.point[0], t.point[1], t.point[2]);
+    auto same = [&](const relact::ContactInfo& c) { return c.bodyA == a && c.bodyB == b; };
+    auto known = std::find_if(out.begin(), out.end(), same);
+    if (known == out.end()) {
+      out.push_back({a, b, t.depth, at});
+    } else if (t.depth > known->depth) {
+      known->depth = t.depth;
+      known->point = at;
     }
   }
-  data_.touching.push_back({a, b, depth, at});
+  return out;
 }
+
+ContactForce::ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const ContactData& data)
+    : matter_(matter), data_(data) {}
 
 SimTK::Vec3 ContactForce::pointVelocity(SimTK::MobilizedBodyIndex body,
                                         const SimTK::Vec3& point) const {
@@ -55,14 +74,24 @@ SimTK::Vec3 ContactForce::pointVelocity(SimTK::MobilizedBodyIndex body,
   return v[1] + v[0] % (point - bodyPoses_[body].p());
 }
 
-void ContactForce::applyPair(const ContactPair& pair,
-                             const SimTK::Transform& shapePose,
+/// Whether a ball of `radius` about `local` (shape frame) may overlap the shape: inside its
+/// bounding sphere and its bounding box, each grown by the radius. A table or the floor is a
+/// wide box that every nearby sphere is inside the bounding sphere of, but not of its box.
+bool mayTouch(const ContactShape& shape, const SimTK::Vec3& local, double radius) {
+  if (local.normSqr() > SimTK::square(shape.boundingRadius + radius)) return false;
+  for (int axis = 0; axis < 3; ++axis)
+    if (std::abs(local[axis]) > shape.halfExtent[axis] + radius) return false;
+  return true;
+}
+
+void ContactForce::applyPair(int pairIndex, const SimTK::Transform& shapePose,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+  const ContactPair& pair = data_.pairs[pairIndex];
   const ContactSphere& sphere = data_.spheres[pair.sphere];
   const ContactShape& shape = data_.shapes[pair.shape];
   const SimTK::Vec3 center = bodyPoses_[sphere.body] * sphere.center;
   const SimTK::Vec3 local = ~shapePose * center;
-  if (local.normSqr() > SimTK::square(shape.boundingRadius + sphere.radius)) return;
+  if (!mayTouch(shape, local, sphere.radius)) return;
   const relact::ShapeDistance surface =
       relact::shapeDistanceLocal(shape.shape, Eigen::Vector3d(local[0], local[1], local[2]));
   const double depth = sphere.radius - surface.distance;
@@ -84,7 +113,7 @@ void ContactForce::applyPair(const ContactPair& pair,
   bodyForces[sphere.body] +=
       SimTK::SpatialVec((point - bodyPoses_[sphere.body].p()) % force, force);
   bodyForces[shape.body] -= SimTK::SpatialVec((point - bodyPoses_[shape.body].p()) % force, force);
-  record(sphere.owner, shape.name, depth, point);
+  data_.touching.push_back({pairIndex, depth, point});
 }
 
 void ContactForce::calcForce(const SimTK::State& state,
@@ -106,10 +135,9 @@ void ContactForce::calcForce(const SimTK::State& state,
     const ContactShape& shape = data_.shapes[group.shape];
     const SimTK::Transform& pose =
         shape.body == SimTK::GroundIndex ? shape.pose : bodyPoses_[shape.body];
-    const double reach = group.reach + shape.boundingRadius;
-    if ((bodyPoses_[group.body].p() - pose.p()).normSqr() > reach * reach) continue;
-    for (int i = group.first; i < group.first + group.count; ++i)
-      applyPair(data_.pairs[i], pose, bodyForces);
+    // Every sphere of the group lies within `reach` of its body's origin.
+    if (!mayTouch(shape, ~pose * bodyPoses_[group.body].p(), group.reach)) continue;
+    for (int i = group.first; i < group.first + group.count; ++i) applyPair(i, pose, bodyForces);
   }
 }
 

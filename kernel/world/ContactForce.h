@@ -29,6 +29,19 @@ struct ContactShape {
   SimTK::Transform pose;           ///< fixed objects: in Ground (moveObject changes it)
   double boundingRadius = 0;
   std::string name;
+  /// Half the edges of the box about the shape's origin, along its axes, that contains it.
+  SimTK::Vec3 halfExtent{0};
+};
+
+/// Half the edges of the smallest box about the shape's origin (shape axes) containing it.
+SimTK::Vec3 boundingHalfExtent(const relact::Shape& shape);
+
+/// One touching sphere-shape pair of a force evaluation, by index: the names of a
+/// relact::ContactInfo are looked up only when someone reads the contacts (see contactInfos).
+struct ContactTouch {
+  int pair = -1;
+  double depth = 0;
+  SimTK::Vec3 point;  ///< Ground
 };
 
 /// One sphere-shape pair that may touch, with its spring, damper and friction regularisation
@@ -54,12 +67,18 @@ struct ContactData {
   std::vector<ContactPair> pairs;
   std::vector<ContactGroup> groups;  ///< every pair in exactly one; see groupPairs
   double friction = 0.5;
-  mutable std::mutex poseMutex;                       ///< guards shapes[i].pose of fixed objects
-  mutable std::vector<relact::ContactInfo> touching;  ///< of the last evaluation
+  mutable std::mutex poseMutex;  ///< guards shapes[i].pose of fixed objects
+  /// Of the last evaluation; its capacity stays, so a step allocates nothing.
+  mutable std::vector<ContactTouch> touching;
 };
 
 /// Sorts data.pairs by (sphere body, shape) and fills data.groups.
 void groupPairs(ContactData& data);
+
+/// The touching pairs as relact::ContactInfo: one entry per (link or object, shape), at the
+/// deepest of its spheres, in the order the pairs were first met.
+std::vector<relact::ContactInfo> contactInfos(const ContactData& data,
+                                              const std::vector<ContactTouch>& touching);
 
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
@@ -71,10 +90,8 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
  private:
-  void applyPair(const ContactPair& pair, const SimTK::Transform& shapePose,
+  void applyPair(int pairIndex, const SimTK::Transform& shapePose,
                  SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
-  void record(const std::string& a, const std::string& b, double depth,
-              const SimTK::Vec3& point) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const ContactData& data_;

@@ -109,7 +109,8 @@ struct Snapshot {
   double time = 0;
   relact::RobotState robot;
   std::vector<relact::ObjectInfo> objects;
-  std::vector<relact::ContactInfo> contacts;
+  /// Named (relact::ContactInfo) only when read: most steps' contacts nobody asks for.
+  std::vector<ContactTouch> touching;
 };
 
 struct SimWorld::Impl {
@@ -122,6 +123,9 @@ struct SimWorld::Impl {
   ContactData contact;
   SimbodyRobot robot;
   std::vector<SimTK::MobilizedBody> objectBodies;  ///< per object; Ground for a fixed one
+  /// per object: the massless carrier that translates a free object (see addFreeObject);
+  /// the object itself for a fixed one or a single Free mobilizer
+  std::vector<SimTK::MobilizedBody> objectCarriers;
 
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
@@ -144,6 +148,9 @@ struct SimWorld::Impl {
   void buildRobot(const RobotSpec& robotSpec);
   void buildObjects();
   void buildFloor();
+  void addFreeObject(const SimTK::Body::Rigid& body);
+  /// Puts free object i at `pose`, at rest.
+  void setObjectPose(SimTK::State& state, std::size_t i, const SimTK::Transform& pose) const;
   /// Scenario objects come first in contact.shapes; the floor, if any, after them.
   bool shapeIsFixed(std::size_t shape) const {
     return shape >= spec.objects.size() || spec.objects[shape].info.fixed;
@@ -186,14 +193,16 @@ void SimWorld::Impl::buildObjects() {
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     const ObjectSpec& object = spec.objects[i];
     const relact::ObjectInfo& info = object.info;
-    ContactShape shape{info.shape, SimTK::GroundIndex, toSimbody(info.pose),
-                       boundingRadius(info.shape), info.name};
+    ContactShape shape{info.shape,      SimTK::GroundIndex,
+                       toSimbody(info.pose), boundingRadius(info.shape),
+                       info.name,       boundingHalfExtent(info.shape)};
     if (info.fixed) {
       objectBodies.push_back(matter.updGround());
+      objectCarriers.push_back(matter.updGround());
     } else {
       const SimTK::Body::Rigid body(SimTK::MassProperties(object.mass, SimTK::Vec3(0),
                                                           solidInertia(info.shape, object.mass)));
-      objectBodies.push_back(SimTK::MobilizedBody::Free(matter.updGround(), body));
+      addFreeObject(body);
       hasFreeObjects = true;
       shape.body = objectBodies.back().getMobilizedBodyIndex();
       // A marker (collide: false) keeps its shape entry, which objects are indexed by, but
@@ -206,10 +215,42 @@ void SimWorld::Impl::buildObjects() {
   }
 }
 
+// A free object moves on two mobilizers, a Translation carrying a massless frame and a Ball at
+// the object's centre, rather than on one Free: the same six degrees of freedom and the same
+// equations of motion (both put the rotation about the body origin, the translation in
+// Ground), but Simbody inverts two 3x3 articulated inertias per object in closed form instead of
+// one 6x6 through LAPACK, which was a sixth of a blocks-world step (bench/world/RESULTS.md).
+void SimWorld::Impl::addFreeObject(const SimTK::Body::Rigid& body) {
+  if (spec.simulation.freeObjectMobilizer == FreeObjectMobilizer::Free) {
+    objectBodies.push_back(SimTK::MobilizedBody::Free(matter.updGround(), body));
+    objectCarriers.push_back(objectBodies.back());
+    return;
+  }
+  objectCarriers.push_back(SimTK::MobilizedBody::Translation(matter.updGround(), SimTK::Transform(),
+                                                             SimTK::Body::Massless(),
+                                                             SimTK::Transform()));
+  objectBodies.push_back(SimTK::MobilizedBody::Ball(objectCarriers.back(), SimTK::Transform(),
+                                                    body, SimTK::Transform()));
+}
+
+void SimWorld::Impl::setObjectPose(SimTK::State& state, std::size_t i,
+                                   const SimTK::Transform& pose) const {
+  if (objectCarriers[i].getMobilizedBodyIndex() == objectBodies[i].getMobilizedBodyIndex()) {
+    objectBodies[i].setQToFitTransform(state, pose);
+    objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+    return;
+  }
+  objectCarriers[i].setQToFitTranslation(state, pose.p());
+  objectBodies[i].setQToFitRotation(state, pose.R());
+  objectCarriers[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+  objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+}
+
 void SimWorld::Impl::buildFloor() {
   const relact::ObjectInfo floor = floorObject();
   contact.shapes.push_back({floor.shape, SimTK::GroundIndex, toSimbody(floor.pose),
-                            boundingRadius(floor.shape), floor.name});
+                            boundingRadius(floor.shape), floor.name,
+                            boundingHalfExtent(floor.shape)});
 }
 
 Eigen::VectorXd SimWorld::Impl::initialConfiguration(const RobotSpec& robotSpec) const {
@@ -316,17 +357,32 @@ void SimWorld::Impl::makeIntegrator(const SimTK::State& initial) {
   integrator->initialize(initial);
 }
 
+namespace {
+
+/// x += h y. SimTK's `x += h * y` makes a temporary and reaches every element through a
+/// virtual call: a twentieth of a blocks-world step; state vectors are contiguous.
+void addScaled(SimTK::Vector& x, double h, const SimTK::Vector& y) {
+  if (!x.hasContiguousData() || !y.hasContiguousData()) {
+    x += h * y;
+    return;
+  }
+  Eigen::Map<Eigen::VectorXd>(x.updContiguousScalarData(), x.size()) +=
+      h * Eigen::Map<const Eigen::VectorXd>(y.getContiguousScalarData(), y.size());
+}
+
+}  // namespace
+
 // The same update as SimTK::SemiExplicitEulerIntegrator (u += h udot(q, u); q += h N(q) u_new),
 // without its per-step bookkeeping (state copies, error vectors, event and report handling),
 // which costs two thirds of a 7-DOF step on this machine (docs/world.md). One force evaluation
 // per step: the driver samples the state once per step, like a real 1 kHz controller.
 void SimWorld::Impl::semiExplicitStep() {
   system.realize(state, SimTK::Stage::Acceleration);
-  state.updU() += step * state.getUDot();
+  addScaled(state.updU(), step, state.getUDot());
   // qdot = N(q) u_new needs only the positions; realizing Velocity here would compute velocity
   // kinematics that the next step recomputes for the new q anyway.
   matter.multiplyByN(state, false, state.getU(), qdot);
-  state.updQ() += step * qdot;
+  addScaled(state.updQ(), step, qdot);
   if (hasFreeObjects || robot.hasFloating) matter.normalizeQuaternions(state);
   // Mimic couplers hold at acceleration level; projecting keeps the positions from drifting.
   if (!robot.mimics.empty()) system.projectQ(state, 1e-10);
@@ -362,7 +418,7 @@ void SimWorld::Impl::build() {
   if (spec.robot) setConfiguration(initial, robot, q0);
   for (std::size_t i = 0; i < spec.objects.size(); ++i)
     if (!spec.objects[i].info.fixed)
-      objectBodies[i].setQToFitTransform(initial, toSimbody(spec.objects[i].info.pose));
+      setObjectPose(initial, i, toSimbody(spec.objects[i].info.pose));
   system.realize(initial, SimTK::Stage::Position);
   if (spec.robot) {
     tuneStops(matter, initial, robot, step);
@@ -388,7 +444,7 @@ void SimWorld::Impl::warnAboutStartingPenetration() {
   // The contact springs are tuned for touching, not for a body that starts deep inside another:
   // that start throws the arm about (and can make the simulation diverge).
   constexpr double kTolerated = 0.01;  // m: settling on a table is less
-  for (const relact::ContactInfo& c : contact.touching) {
+  for (const relact::ContactInfo& c : contactInfos(contact, contact.touching)) {
     if (c.depth <= kTolerated) continue;
     char depth[32];
     std::snprintf(depth, sizeof depth, "%.1f cm", 100 * c.depth);
@@ -431,7 +487,7 @@ void SimWorld::Impl::updateSnapshot() {
       next.objects.push_back(objectAt(spec.objects[i].info, pose));
     }
   }
-  next.contacts = contact.touching;
+  next.touching = contact.touching;
   std::lock_guard<std::mutex> lock(snapshotMutex);
   snapshot = std::move(next);
 }
@@ -535,8 +591,7 @@ void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
     // Read from the live state: a copied State's cache is not trusted by Simbody.
     SimTK::Transform pose = impl_->objectBodies[i].getBodyTransform(impl_->current());
     pose.updP() = toSimbody(pos);
-    impl_->objectBodies[i].setQToFitTransform(state, pose);
-    impl_->objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+    impl_->setObjectPose(state, i, pose);
   }
   // Forces were computed for the old pose; the integration starts over from the new one.
   impl_->restart(std::move(state));
@@ -574,8 +629,13 @@ std::optional<relact::ObjectInfo> SimWorld::object(const std::string& name) cons
 }
 
 std::vector<relact::ContactInfo> SimWorld::contacts() const {
-  std::lock_guard<std::mutex> lock(impl_->snapshotMutex);
-  return impl_->snapshot.contacts;
+  std::vector<ContactTouch> touching;
+  {
+    std::lock_guard<std::mutex> lock(impl_->snapshotMutex);
+    touching = impl_->snapshot.touching;
+  }
+  // Pairs, spheres and names do not change after create().
+  return contactInfos(impl_->contact, touching);
 }
 
 }  // namespace relact::internal

@@ -57,8 +57,13 @@ struct ObjectSpec {
 
 enum class IntegratorType { SemiExplicitEuler, RungeKuttaMerson };
 
+/// How a free object is mobilized in Simbody (same motion, different cost; SimWorld.cpp says
+/// why). Not a scenario key: `Free` is the former choice, kept for the world benchmark's baseline.
+enum class FreeObjectMobilizer { TranslationAndBall, Free };
+
 struct SimulationSpec {
   IntegratorType integrator = IntegratorType::SemiExplicitEuler;
+  FreeObjectMobilizer freeObjectMobilizer = FreeObjectMobilizer::TranslationAndBall;
   double step = 1e-3;      ///< fixed step (semi-explicit Euler) or maximum step (RK-Merson), s
   double accuracy = 1e-4;  ///< RK-Merson only
 };
