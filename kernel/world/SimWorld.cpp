@@ -151,6 +151,10 @@ struct SimWorld::Impl {
   void addFreeObject(const SimTK::Body::Rigid& body);
   /// Puts free object i at `pose`, at rest.
   void setObjectPose(SimTK::State& state, std::size_t i, const SimTK::Transform& pose) const;
+  void setObjectVelocity(SimTK::State& state, std::size_t i, const SimTK::Vec3& angular,
+                         const SimTK::Vec3& linear) const;
+  /// Index of the object `name`; std::invalid_argument naming `api` and the known objects.
+  std::size_t objectIndex(const std::string& name, const char* api) const;
   /// Scenario objects come first in contact.shapes; the floor, if any, after them.
   bool shapeIsFixed(std::size_t shape) const {
     return shape >= spec.objects.size() || spec.objects[shape].info.fixed;
@@ -237,13 +241,24 @@ void SimWorld::Impl::setObjectPose(SimTK::State& state, std::size_t i,
                                    const SimTK::Transform& pose) const {
   if (objectCarriers[i].getMobilizedBodyIndex() == objectBodies[i].getMobilizedBodyIndex()) {
     objectBodies[i].setQToFitTransform(state, pose);
-    objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+  } else {
+    objectCarriers[i].setQToFitTranslation(state, pose.p());
+    objectBodies[i].setQToFitRotation(state, pose.R());
+  }
+  setObjectVelocity(state, i, SimTK::Vec3(0), SimTK::Vec3(0));
+}
+
+void SimWorld::Impl::setObjectVelocity(SimTK::State& state, std::size_t i,
+                                       const SimTK::Vec3& angular,
+                                       const SimTK::Vec3& linear) const {
+  // Both mobilizers hang from Ground (the carrier does not rotate), so their F frames are
+  // Ground's and these are world velocities of the object's origin.
+  if (objectCarriers[i].getMobilizedBodyIndex() == objectBodies[i].getMobilizedBodyIndex()) {
+    objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(angular, linear));
     return;
   }
-  objectCarriers[i].setQToFitTranslation(state, pose.p());
-  objectBodies[i].setQToFitRotation(state, pose.R());
-  objectCarriers[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
-  objectBodies[i].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0)));
+  objectCarriers[i].setUToFitLinearVelocity(state, linear);
+  objectBodies[i].setUToFitAngularVelocity(state, angular);
 }
 
 void SimWorld::Impl::buildFloor() {
@@ -571,18 +586,37 @@ void SimWorld::advanceTo(double t) {
   if (stepped) impl_->updateSnapshot();
 }
 
-void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
-  std::lock_guard<std::mutex> lock(impl_->stepMutex);
-  const std::vector<ObjectSpec>& objects = impl_->spec.objects;
+std::size_t SimWorld::Impl::objectIndex(const std::string& name, const char* api) const {
+  const std::vector<ObjectSpec>& objects = spec.objects;
   std::size_t i = 0;
   while (i < objects.size() && objects[i].info.name != name) ++i;
   if (i == objects.size()) {
     std::string known;
     for (const ObjectSpec& o : objects) known += (known.empty() ? "" : ", ") + o.info.name;
-    throw std::invalid_argument("SimWorld::moveObject: no object named '" + name +
+    throw std::invalid_argument(std::string(api) + ": no object named '" + name +
                                 "' in the world (objects: " + (known.empty() ? "none" : known) +
                                 ")");
   }
+  return i;
+}
+
+void SimWorld::setObjectVelocity(const std::string& name, const Eigen::Vector3d& angular,
+                                 const Eigen::Vector3d& linear) {
+  std::lock_guard<std::mutex> lock(impl_->stepMutex);
+  const std::size_t i = impl_->objectIndex(name, "SimWorld::setObjectVelocity");
+  if (impl_->spec.objects[i].info.fixed)
+    throw std::invalid_argument("SimWorld::setObjectVelocity: object '" + name +
+                                "' is fixed and cannot move");
+  SimTK::State state = impl_->current();
+  impl_->setObjectVelocity(state, i, toSimbody(angular), toSimbody(linear));
+  impl_->restart(std::move(state));
+  impl_->updateSnapshot();
+}
+
+void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
+  std::lock_guard<std::mutex> lock(impl_->stepMutex);
+  const std::vector<ObjectSpec>& objects = impl_->spec.objects;
+  const std::size_t i = impl_->objectIndex(name, "SimWorld::moveObject");
   SimTK::State state = impl_->current();
   if (objects[i].info.fixed) {
     std::lock_guard<std::mutex> poseLock(impl_->contact.poseMutex);

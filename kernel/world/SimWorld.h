@@ -24,6 +24,10 @@ class SimWorld : public relact::World {
   /// Teleports an object (scripted events, SPEC §8); a free object comes to rest there.
   /// Unknown name: std::invalid_argument.
   void moveObject(const std::string& name, const Eigen::Vector3d& pos);
+  /// Sets a free object's angular velocity and the linear velocity of its centre (world frame,
+  /// rad/s and m/s), e.g. to throw it. Unknown or fixed object: std::invalid_argument.
+  void setObjectVelocity(const std::string& name, const Eigen::Vector3d& angular,
+                         const Eigen::Vector3d& linear);
   /// Things the kernel should log: massless links, approximated meshes, missing effort limits.
   std::vector<std::string> warnings() const;
 
