@@ -9,7 +9,9 @@
 // then the arm beside 1, 5, 10 and 20 free blocks stacked on a table (time per step against
 // the number of free objects).
 // Rounds alternate A, B, C, D, E; the medians are reported.
-// Usage: world_bench [rounds] [seconds] [free-objects (that part only)]
+// Usage: world_bench [rounds] [seconds] [free-objects (that part only)
+//        | blocks-yaml [free] (configs/world/blocks.yaml alone, for a profiler; `free`: its blocks on
+//          the former single Free mobilizer)]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -117,8 +119,9 @@ double threadCpuSeconds() {
 /// Simulated seconds per wall second and per CPU second of this thread (on a loaded machine
 /// the second is what a free core would give).
 /// The shipped blocks world (configs/world/blocks.yaml) when count < 0.
-std::pair<double, double> runBlocks(int count, double seconds,
-                                    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::TranslationAndBall) {
+std::pair<double, double> runBlocks(
+    int count, double seconds,
+    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::TranslationAndBall) {
   const std::string scene = std::string(RELACT_ROBOTS_DIR) + "/../world/blocks.yaml";
   WorldSpec spec =
       count >= 0 ? blocksSpec(count) : parseWorldSpec(YAML::LoadFile(scene)["world"], scene);
@@ -143,16 +146,18 @@ void benchFreeObjects(int rounds, double seconds) {
       wall[i].push_back(w);
       cpu[i].push_back(c);
     }
-  std::printf("\nfree objects (5 cm blocks stacked four high on a table, arm7 swaying beside them),"
-              " medians of %d rounds x %.0f s:\n", rounds, seconds);
-  std::printf("  free objects       wall: real-time factor  us/step   thread CPU: real-time factor"
-              "  us/step   CPU per step / 0 objects\n");
+  std::printf(
+      "\nfree objects (5 cm blocks stacked four high on a table, arm7 swaying beside them),"
+      " medians of %d rounds x %.0f s:\n",
+      rounds, seconds);
+  std::printf(
+      "  free objects       wall: real-time factor  us/step   thread CPU: real-time factor"
+      "  us/step   CPU per step / 0 objects\n");
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const double w = median(wall[i]), c = median(cpu[i]);
-    const std::string label =
-        counts[i] >= 0 ? std::to_string(counts[i]) : "blocks.yaml (12)";
-    std::printf("  %16s   %16.1f x  %7.1f   %26.1f x  %7.1f   %5.2f\n", label.c_str(), w,
-                1e3 / w, c, 1e3 / c, median(cpu[0]) / c);
+    const std::string label = counts[i] >= 0 ? std::to_string(counts[i]) : "blocks.yaml (12)";
+    std::printf("  %16s   %16.1f x  %7.1f   %26.1f x  %7.1f   %5.2f\n", label.c_str(), w, 1e3 / w,
+                c, 1e3 / c, median(cpu[0]) / c);
   }
 }
 
@@ -258,8 +263,11 @@ int main(int argc, char** argv) {
   if (argc > 3 && std::string(argv[3]) == "blocks-yaml") {  // the shipped scene alone (profiling)
     const bool old = argc > 4 && std::string(argv[4]) == "free";
     for (int r = 0; r < rounds; ++r)
-      std::printf("blocks.yaml: %.1f x (CPU)\n",
-                  runBlocks(-1, seconds, old ? FreeObjectMobilizer::Free : FreeObjectMobilizer::TranslationAndBall).second);
+      std::printf(
+          "blocks.yaml: %.1f x (CPU)\n",
+          runBlocks(-1, seconds,
+                    old ? FreeObjectMobilizer::Free : FreeObjectMobilizer::TranslationAndBall)
+              .second);
     return 0;
   }
   if (argc > 3 && std::string(argv[3]) == "free-objects") {  // that part alone

@@ -100,8 +100,7 @@ void ContactForce::applyPair(int pairIndex, const SimTK::Transform& shapePose,
       shapePose.R() * SimTK::Vec3(surface.normal.x(), surface.normal.y(), surface.normal.z());
   // Equal and opposite forces at one point on the shape's surface conserve momentum.
   const SimTK::Vec3 point = center - normal * (sphere.radius - depth);
-  const SimTK::Vec3 velocity =
-      pointVelocity(sphere.body, point) - pointVelocity(shape.body, point);
+  const SimTK::Vec3 velocity = pointVelocity(sphere.body, point) - pointVelocity(shape.body, point);
   const double approach = -(~velocity * normal);
   const double normalForce = std::max(0.0, pair.stiffness * depth + pair.damping * approach);
   const SimTK::Vec3 slip = velocity - (~velocity * normal) * normal;

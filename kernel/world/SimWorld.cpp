@@ -197,9 +197,12 @@ void SimWorld::Impl::buildObjects() {
   for (std::size_t i = 0; i < spec.objects.size(); ++i) {
     const ObjectSpec& object = spec.objects[i];
     const relact::ObjectInfo& info = object.info;
-    ContactShape shape{info.shape,      SimTK::GroundIndex,
-                       toSimbody(info.pose), boundingRadius(info.shape),
-                       info.name,       boundingHalfExtent(info.shape)};
+    ContactShape shape{info.shape,
+                       SimTK::GroundIndex,
+                       toSimbody(info.pose),
+                       boundingRadius(info.shape),
+                       info.name,
+                       boundingHalfExtent(info.shape)};
     if (info.fixed) {
       objectBodies.push_back(matter.updGround());
       objectCarriers.push_back(matter.updGround());
@@ -230,11 +233,10 @@ void SimWorld::Impl::addFreeObject(const SimTK::Body::Rigid& body) {
     objectCarriers.push_back(objectBodies.back());
     return;
   }
-  objectCarriers.push_back(SimTK::MobilizedBody::Translation(matter.updGround(), SimTK::Transform(),
-                                                             SimTK::Body::Massless(),
-                                                             SimTK::Transform()));
-  objectBodies.push_back(SimTK::MobilizedBody::Ball(objectCarriers.back(), SimTK::Transform(),
-                                                    body, SimTK::Transform()));
+  objectCarriers.push_back(SimTK::MobilizedBody::Translation(
+      matter.updGround(), SimTK::Transform(), SimTK::Body::Massless(), SimTK::Transform()));
+  objectBodies.push_back(SimTK::MobilizedBody::Ball(objectCarriers.back(), SimTK::Transform(), body,
+                                                    SimTK::Transform()));
 }
 
 void SimWorld::Impl::setObjectPose(SimTK::State& state, std::size_t i,

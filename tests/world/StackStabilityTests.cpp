@@ -37,8 +37,8 @@ WorldSpec towerWorld(int count) {
   spec.objects.push_back(box("table", {0.8, 0.8, 0.05}, {0.7, 0, 0}, true, 0));
   for (int i = 0; i < count; ++i)
     spec.objects.push_back(box("b" + std::to_string(i), Eigen::Vector3d::Constant(kEdge),
-                               {0.55, 0.2, 0.025 + (kEdge / 2 + kGap) + i * (kEdge + kGap)},
-                               false, 0.1));
+                               {0.55, 0.2, 0.025 + (kEdge / 2 + kGap) + i * (kEdge + kGap)}, false,
+                               0.1));
   return spec;
 }
 
@@ -75,8 +75,8 @@ TEST_SUITE("world.stack") {
       // Settled onto what is below, never risen; the penalty contact gives about 0.25 mm per
       // block of weight it carries (docs/world.md), 2.2 mm under the nine above the bottom one.
       CHECK(moved.z() < 0);
-      const double below = i == 0 ? 0.025 : world->object(start[i - 1].name)->pose.translation().z() +
-                                                kEdge / 2;
+      const double below =
+          i == 0 ? 0.025 : world->object(start[i - 1].name)->pose.translation().z() + kEdge / 2;
       const double penetration = below - (after.pose.translation().z() - kEdge / 2);
       CHECK(penetration > 0);
       CHECK(penetration < 0.0003 * static_cast<double>(start.size() - i) + 0.0002);
