@@ -29,6 +29,12 @@ void groupPairs(ContactData& data) {
     ++group.count;
     group.reach = std::max(group.reach, sphere.center.norm() + sphere.radius);
   }
+  data.bodies.clear();
+  for (const ContactGroup& group : data.groups)
+    for (SimTK::MobilizedBodyIndex b : {group.body, data.shapes[group.shape].body})
+      if (b != SimTK::GroundIndex) data.bodies.push_back(b);
+  std::sort(data.bodies.begin(), data.bodies.end());
+  data.bodies.erase(std::unique(data.bodies.begin(), data.bodies.end()), data.bodies.end());
 }
 
 SimTK::Vec3 boundingHalfExtent(const relact::Shape& s) {
@@ -122,9 +128,11 @@ void ContactForce::calcForce(const SimTK::State& state,
   if (data_.pairs.empty()) return;
   // Each body's pose and velocity once per evaluation: Simbody's per-call cache lookup costs
   // more than the sphere test it feeds.
-  bodyPoses_.resize(matter_.getNumBodies());
-  bodyVelocities_.resize(matter_.getNumBodies());
-  for (SimTK::MobilizedBodyIndex b(0); b < matter_.getNumBodies(); ++b) {
+  if (bodyPoses_.empty()) {  // Ground's entries stay: identity, at rest
+    bodyPoses_.resize(matter_.getNumBodies());
+    bodyVelocities_.assign(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0)));
+  }
+  for (SimTK::MobilizedBodyIndex b : data_.bodies) {
     const SimTK::MobilizedBody& body = matter_.getMobilizedBody(b);
     bodyPoses_[b] = body.getBodyTransform(state);
     bodyVelocities_[b] = body.getBodyVelocity(state);

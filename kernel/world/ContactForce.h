@@ -66,6 +66,9 @@ struct ContactData {
   std::vector<ContactShape> shapes;
   std::vector<ContactPair> pairs;
   std::vector<ContactGroup> groups;  ///< every pair in exactly one; see groupPairs
+  /// The bodies the groups read (sphere bodies, free objects' bodies), Ground excluded: the
+  /// massless carriers of free objects and sphere-less links need no pose per evaluation.
+  std::vector<SimTK::MobilizedBodyIndex> bodies;
   double friction = 0.5;
   mutable std::mutex poseMutex;  ///< guards shapes[i].pose of fixed objects
   /// Of the last evaluation; its capacity stays, so a step allocates nothing.
