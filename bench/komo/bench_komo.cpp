@@ -4,8 +4,9 @@
 // same scene; the specs are configs/komo/reach_objA.yaml with T = 25, 50, 100, 200. IPOPT solves
 // the identical problem when built with it; KOMO and IPOPT runs alternate, the same number of
 // each, and every figure is a true median.
-//   bench_komo [runs] [reference]   prints Markdown tables; `runs` of each solver (default 7);
-//                                   `reference`: the reference scene only
+//   bench_komo [runs] [reference] [komo]   prints Markdown tables; `runs` of each solver
+//                                   (default 7); `reference`: the reference scene only; `komo`:
+//                                   KOMO alone (no IPOPT column), for profiling the solver
 #include <relact/testing/Harness.h>
 #include <time.h>
 #include <yaml-cpp/yaml.h>
@@ -118,19 +119,16 @@ Quality assess(const Problem& p, const Eigen::VectorXd& x) {
   return {e.cost, violation, reachExcess(p, traj)};
 }
 
-void printHeader() {
+void printHeader(bool withIpopt) {
   std::printf("| T | KOMO ms (CPU) | KOMO ms (wall) | iters | cost | max viol | on target");
-#ifdef KOMO_BENCH_IPOPT
-  std::printf(" | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
-#endif
+  if (withIpopt)
+    std::printf(" | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
   std::printf(" |\n|---|---|---|---|---|---|---");
-#ifdef KOMO_BENCH_IPOPT
-  std::printf("|---|---|---|---|---|---");
-#endif
+  if (withIpopt) std::printf("|---|---|---|---|---|---");
   std::printf("|\n");
 }
 
-void benchmark(const Scene& scene, int runs) {
+void benchmark(const Scene& scene, int runs, bool withIpopt) {
   testing::HarnessOptions options;
   options.baseDir = scene.baseDir;
   testing::Harness h("kernel: { rate_hz: 100 }\n" + scene.yaml, {}, options);
@@ -141,7 +139,7 @@ void benchmark(const Scene& scene, int runs) {
   if (const auto floor = h.world()->floor()) objects.push_back(*floor);  // as the activity does
   std::printf("\n### %s: %d joints, %zu collision bodies\n\n", scene.name.c_str(), model.dof(),
               model.collisionBodies().size());
-  printHeader();
+  printHeader(withIpopt);
   for (int T : {25, 50, 100, 200}) {
     Specs specs = loadSpecs(std::string(RELACT_CONFIGS_DIR) + "/komo/reach_objA.yaml");
     specs.T = T;
@@ -157,6 +155,7 @@ void benchmark(const Scene& scene, int runs) {
       komoCpu.push_back(1e3 * (cpuSeconds() - c));
       komoWall.push_back(1e3 * (wallSeconds() - w));
 #ifdef KOMO_BENCH_IPOPT
+      if (!withIpopt) continue;
       c = cpuSeconds();
       w = wallSeconds();
       ip = bench::solveWithIpopt(problem, specs.solver.constraintTolerance);
@@ -168,7 +167,8 @@ void benchmark(const Scene& scene, int runs) {
     std::printf("| %d | %.2f | %.2f | %d | %.4f | %.1e | %s", T, median(komoCpu), median(komoWall),
                 r.iterations, k.cost, k.violation, k.reachExcess <= 0 ? "yes" : "no");
 #ifdef KOMO_BENCH_IPOPT
-    if (ip.x.size() == problem.variables()) {
+    if (!withIpopt) {
+    } else if (ip.x.size() == problem.variables()) {
       const Quality q = assess(problem, ip.x);
       std::printf(" | %.2f | %.2f | %d | %.4f | %.1e | %.1fx", median(ipoptCpu), median(ipoptWall),
                   ip.iterations, q.cost, q.violation, median(ipoptCpu) / median(komoCpu));
@@ -185,17 +185,24 @@ void benchmark(const Scene& scene, int runs) {
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
-  const bool referenceOnly = argc > 2 && std::string(argv[2]) == "reference";
+  bool referenceOnly = false, withIpopt = false;
+#ifdef KOMO_BENCH_IPOPT
+  withIpopt = true;
+#endif
+  for (int i = 2; i < argc; ++i) {
+    if (std::string(argv[i]) == "reference") referenceOnly = true;
+    if (std::string(argv[i]) == "komo") withIpopt = false;
+  }
   std::printf("load average at the start: %s; %d runs of each solver, medians\n",
               loadAverage().c_str(), runs);
   benchmark(sceneOf("reference experiment (configs/experiment/normal.yaml, URDF arm7)",
                     std::string(RELACT_CONFIGS_DIR) + "/experiment/normal.yaml"),
-            runs);
+            runs, withIpopt);
   const std::string iiwa = std::string(RELACT_THIRD_PARTY_ROBOTS) + "/kuka_iiwa_meshes/model.urdf";
   if (referenceOnly)
     std::printf("\nmeshed iiwa not run (reference only)\n");
   else if (fs::exists(iiwa))
-    benchmark(meshedIiwa(iiwa), runs);
+    benchmark(meshedIiwa(iiwa), runs, withIpopt);
   else
     std::printf("\nmeshed iiwa skipped: %s is absent (set RELACT_THIRD_PARTY_ROBOTS)\n",
                 iiwa.c_str());
