@@ -52,6 +52,27 @@ Eigen::Isometry3d jointMotion(const KinematicJoint& j, const Eigen::VectorXd& q)
   return m;
 }
 
+/// Rotation by `angle` about the unit vector `u` (Rodrigues' formula; AngleAxisd's costs more).
+Eigen::Matrix3d axisRotation(const Eigen::Vector3d& u, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), v = 1.0 - c;
+  Eigen::Matrix3d R;
+  R << c + v * u.x() * u.x(), v * u.x() * u.y() - s * u.z(), v * u.x() * u.z() + s * u.y(),
+      v * u.x() * u.y() + s * u.z(), c + v * u.y() * u.y(), v * u.y() * u.z() - s * u.x(),
+      v * u.x() * u.z() - s * u.y(), v * u.y() * u.z() + s * u.x(), c + v * u.z() * u.z();
+  return R;
+}
+
+/// out = R * (rotation by `angle` about coordinate axis k): two columns turn in their plane,
+/// the axis' column stays.
+void rotateAboutCoordinateAxis(const Eigen::Matrix3d& R, int k, double angle,
+                               Eigen::Ref<Eigen::Matrix3d> out) {
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  const double c = std::cos(angle), s = std::sin(angle);
+  out.col(i) = c * R.col(i) + s * R.col(j);
+  out.col(j) = c * R.col(j) - s * R.col(i);
+  out.col(k) = R.col(k);
+}
+
 }  // namespace
 
 Eigen::Matrix3d planarAxes(const Eigen::Vector3d& axis) {
@@ -116,6 +137,14 @@ KinematicModel::KinematicModel(std::vector<std::string> links, std::vector<Kinem
   velocity_ = toVector(velocity);
   effort_ = toVector(effort);
   for (int l = 0; l < linkCount; ++l) addFrame(links_[l], l, Eigen::Isometry3d::Identity());
+  for (const KinematicJoint& j : joints_) {
+    originRotates_.push_back(!j.origin.linear().isIdentity(0.0));
+    int unit = -1;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(j.axis[k]) == 1.0) unit = k;
+    unitAxis_.push_back(unit);
+    unitAxisSign_.push_back(unit >= 0 && j.axis[unit] < 0 ? -1.0 : 1.0);
+  }
 }
 
 void KinematicModel::assignCoordinates(std::vector<double>& lower, std::vector<double>& upper,
@@ -195,18 +224,54 @@ void KinematicModel::forwardKinematics(const Eigen::VectorXd& q, KinematicData& 
                                 std::to_string(q.size()) + ", expected " + std::to_string(dof_));
   data.q = q;
   data.linkPose[0] = base_;
-  // Links are ordered parent before child, so one pass in link order is enough.
+  // Links are ordered parent before child, so one pass in link order is enough. Rotations and
+  // translations are multiplied as fixed-size 3 x 3 and 3 x 1 blocks: Eigen's product of two
+  // Isometry3d is an out-of-line 4 x 4 product, several times the cost at this size.
   for (std::size_t l = 1; l < links_.size(); ++l) {
     const int ji = jointOfChild_[l];
     const KinematicJoint& j = joints_[ji];
-    const Eigen::Isometry3d jointFrame = data.linkPose[j.parentLink] * j.origin;
-    data.jointAxisWorld[ji] = jointFrame.linear() * j.axis;
-    data.linkPose[l] = j.type == JointType::Floating ? data.floatingBase
-                                                     : jointFrame * jointMotion(j, q);
-    // A planar joint turns about the child's origin, which its translation moved.
-    data.jointOriginWorld[ji] = j.type == JointType::Planar
-                                    ? Eigen::Vector3d(data.linkPose[l].translation())
-                                    : Eigen::Vector3d(jointFrame.translation());
+    const Eigen::Isometry3d& parent = data.linkPose[j.parentLink];
+    const Eigen::Matrix3d frameRotation =
+        originRotates_[ji] ? Eigen::Matrix3d(parent.linear() * j.origin.linear())
+                           : Eigen::Matrix3d(parent.linear());
+    const Eigen::Vector3d frameOrigin =
+        parent.linear() * j.origin.translation() + parent.translation();
+    data.jointAxisWorld[ji] = frameRotation * j.axis;
+    data.jointOriginWorld[ji] = frameOrigin;
+    Eigen::Isometry3d& child = data.linkPose[l];
+    if (j.qIndex < 0) {
+      if (j.type == JointType::Floating) {
+        child = data.floatingBase;
+        continue;
+      }
+      child.linear() = frameRotation;
+      child.translation() = frameOrigin;
+      continue;
+    }
+    const double value = j.mimic >= 0 ? j.multiplier * q[j.qIndex] + j.offset : q[j.qIndex];
+    switch (j.type) {
+      case JointType::Revolute:
+      case JointType::Continuous:
+        if (unitAxis_[ji] >= 0)
+          rotateAboutCoordinateAxis(frameRotation, unitAxis_[ji], unitAxisSign_[ji] * value,
+                                    child.linear());
+        else
+          child.linear() = frameRotation * axisRotation(j.axis, value);
+        child.translation() = frameOrigin;
+        break;
+      case JointType::Prismatic:
+        child.linear() = frameRotation;
+        child.translation() = frameOrigin + value * data.jointAxisWorld[ji];
+        break;
+      default: {
+        const Eigen::Isometry3d m = jointMotion(j, q);
+        child.linear() = frameRotation * m.linear();
+        child.translation() = frameRotation * m.translation() + frameOrigin;
+        // A planar joint turns about the child's origin, which its translation moved.
+        data.jointOriginWorld[ji] = child.translation();
+        break;
+      }
+    }
   }
 }
 
@@ -260,19 +325,29 @@ void KinematicModel::framePositionJacobian(const KinematicData& data, int frame,
 
 double KinematicModel::distance(const KinematicData& data, int body, const ObjectInfo& object,
                                 Eigen::Ref<Eigen::VectorXd> gradient) const {
+  const BodyDistance closest = bodyDistance(data, body, object);
+  distanceGradient(data, body, closest, gradient);
+  return closest.distance;
+}
+
+BodyDistance KinematicModel::bodyDistance(const KinematicData& data, int body,
+                                          const ObjectInfo& object) const {
   const CollisionBody& c = collision_.at(body);
   const Eigen::Isometry3d& pose = data.linkPose[c.link];
-  const geometry::SegmentDistance s =
-      geometry::segmentToShape(pose * c.a, pose * c.b, object.shape, object.pose);
+  const Eigen::Vector3d a = pose * c.a, b = pose * c.b;
+  const geometry::SegmentDistance s = geometry::segmentToShape(a, b, object.shape, object.pose);
+  return {s.distance - c.radius, a + s.t * (b - a), s.normal};
+}
+
+void KinematicModel::distanceGradient(const KinematicData& data, int body,
+                                      const BodyDistance& closest,
+                                      Eigen::Ref<Eigen::VectorXd> gradient) const {
   // The distance is a minimum over the segment: its gradient is that of the closest point
   // (envelope theorem), moved by the joints through the point Jacobian.
-  const Eigen::Vector3d pointInLink = c.a + s.t * (c.b - c.a);
-  const Eigen::Vector3d p = pose * pointInLink;
   gradient.setZero();
-  visitChain(data, c.link, p, [&](int i, const Eigen::Vector3d& v) {
-    gradient[i] += s.normal.dot(v);
-  });
-  return s.distance - c.radius;
+  const Eigen::Vector3d& n = closest.normal;
+  visitChain(data, collision_.at(body).link, closest.point,
+             [&](int i, const Eigen::Vector3d& v) { gradient[i] += n.dot(v); });
 }
 
 }  // namespace relact

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "GeometryDistance.h"
 #include "TestArms.h"
 
 using namespace relact;
@@ -227,4 +228,38 @@ TEST_CASE("distance gradients of the 7-DOF arm match finite differences") {
     }
   }
   CHECK(checked > 200);
+}
+
+TEST_CASE("segment distances to every shape match dense sampling, crossing ones included") {
+  // Random segments about the tilted shapes: outside, touching corners and edges, and passing
+  // through them (negative distances). The segment's smallest distance is no more than any
+  // sample's and within the sampling error of the best one.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(-0.35, 0.35);
+  int crossing = 0;
+  for (const ObjectInfo& o : testObjects()) {
+    for (int k = 0; k < 300; ++k) {
+      const Eigen::Vector3d centre = o.pose.translation();
+      const Eigen::Vector3d a =
+          centre + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
+      const Eigen::Vector3d b =
+          k % 10 == 0 ? a : centre + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
+      const geometry::SegmentDistance s = geometry::segmentToShape(a, b, o.shape, o.pose);
+      double sampled = HUGE_VAL;
+      const int samples = 4000;
+      for (int i = 0; i <= samples; ++i)
+        sampled = std::min(sampled,
+                           geometry::pointToShape(a + (i / double(samples)) * (b - a), o.shape,
+                                                  o.pose)
+                               .distance);
+      const geometry::PointDistance at = geometry::pointToShape(a + s.t * (b - a), o.shape, o.pose);
+      CHECK(s.distance == doctest::Approx(at.distance).epsilon(1e-12));  // the point it names
+      // Inside, the closest point of a box is where two faces tie: either normal is right.
+      if (s.distance > 1e-9) CHECK((s.normal - at.normal).norm() < 1e-9);
+      CHECK(s.distance <= sampled + 1e-12);
+      CHECK(s.distance >= sampled - (b - a).norm() / samples - 1e-12);
+      if (s.distance < 0) ++crossing;
+    }
+  }
+  CHECK(crossing > 50);
 }

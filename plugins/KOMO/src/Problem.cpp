@@ -204,11 +204,8 @@ void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, b
     blockGradient_.noalias() += jacobian_.transpose() * e;
   }
   for (int j : p_.limitedJoints) {
-    inequalityGradient_.setZero();
-    inequalityGradient_[j] = 1.0;
-    addInequality(q_[j] - p_.upper[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
-    inequalityGradient_[j] = -1.0;
-    addInequality(p_.lower[j] - q_[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
+    addJointLimit(j, q_[j] - p_.upper[j], 1.0, m, derivatives, out);
+    addJointLimit(j, p_.lower[j] - q_[j], -1.0, m, derivatives, out);
   }
   if (!p_.pairs.empty()) addCollisions(t, x, m, derivatives, out);
   if (derivatives) {
@@ -221,8 +218,11 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
   const int n = p_.n;
   const int pairs = static_cast<int>(p_.pairs.size());
   if (pairs == 0) return false;
-  from_ = t >= 2 ? x.segment((t - 2) * n, n) : p_.q0;
-  step_ = (q_ - from_).cwiseAbs();
+  if (t >= 2)
+    from_ = x.segment((t - 2) * n, n);
+  else
+    from_ = p_.q0;
+  for (int j = 0; j < n; ++j) step_[j] = std::abs(q_[j] - from_[j]);
   const int first =
       (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
   bool any = false;
@@ -250,7 +250,7 @@ void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& 
                               Evaluation& out) {
   const int pairs = static_cast<int>(p_.pairs.size());
   if (std::find(measure_.begin(), measure_.end(), 1) != measure_.end())
-    collisions_->evaluate(from_, q_, data_, &measure_);
+    collisions_->evaluate(from_, q_, data_, &measure_, false);
   for (int i = 0; i < pairs; ++i) {
     const double lambda = m.lambda[constraintIndex_];
     if (!measure_[i]) {  // g <= margin - lowerBound < -lambda/mu: inactive, exactly as measured
@@ -261,12 +261,15 @@ void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& 
     const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
     lastDistance_[slot] = r.distance;
     lastConfiguration_.col(slot) = q_;
+    const double g = p_.margin - r.distance;
+    // Only an active constraint needs its gradient, and only then is it computed.
+    const bool active = derivatives && g + lambda / m.mu > 0;
     if (r.s < 1.0 && t >= 2) {
-      addCoupledInequality(t, p_.margin - r.distance, r.s, r.gradient, lambda, m.mu, derivatives,
-                           out);
+      addCoupledInequality(t, g, r.s, active ? collisions_->gradient(i) : r.gradient, lambda, m.mu,
+                           active, out);
     } else {
-      inequalityGradient_ = -r.s * r.gradient;  // q_0 is fixed: only q_t moves the sample
-      addInequality(p_.margin - r.distance, lambda, m.mu, derivatives, out);
+      if (active) inequalityGradient_ = -r.s * collisions_->gradient(i);  // q_0 is fixed
+      addInequality(g, lambda, m.mu, active, out);
     }
   }
 }
@@ -286,6 +289,20 @@ void Evaluator::addCoupledInequality(int t, double g, double s,
   pairHessian_.noalias() = 0.5 * mu * pairGradient_ * pairGradient_.transpose();
   out.hessian.addDiagonalBlock((t - 2) * n, pairHessian_);
   out.gradient.segment((t - 2) * n, 2 * n) += 0.5 * mu * a * pairGradient_;
+}
+
+void Evaluator::addJointLimit(int joint, double g, double sign, const Multipliers& m,
+                              bool derivatives, Evaluation& out) {
+  // Its gradient is sign at `joint`: a diagonal entry of the Hessian, no vector products.
+  const double lambda = m.lambda[constraintIndex_];
+  out.g[constraintIndex_++] = g;
+  out.maxViolation = std::max(out.maxViolation, g);
+  const double a = g + lambda / m.mu;
+  if (a <= 0) return;
+  out.merit += 0.5 * m.mu * a * a;
+  if (!derivatives) return;
+  blockHessian_(joint, joint) += 0.5 * m.mu;
+  blockGradient_[joint] += 0.5 * m.mu * a * sign;
 }
 
 void Evaluator::addInequality(double g, double lambda, double mu, bool derivatives,

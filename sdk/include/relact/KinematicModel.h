@@ -65,6 +65,14 @@ struct KinematicFrame {
 
 struct KinematicData;
 
+/// Where a collision body is closest to an object: the signed distance (negative when
+/// penetrating), the closest point of the body's segment (world) and the unit normal there.
+struct BodyDistance {
+  double distance = 0.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+};
+
 class KinematicModel {
  public:
   /// Links are ordered so that a joint's parent link comes before its child link;
@@ -116,11 +124,22 @@ class KinematicModel {
   /// and its gradient with respect to q (size dof()).
   double distance(const KinematicData& data, int body, const ObjectInfo& object,
                   Eigen::Ref<Eigen::VectorXd> gradient) const;
+  /// The same distance without its gradient, with where it is: planners that need the gradient
+  /// of only some pairs (the active constraints) ask distanceGradient for those.
+  BodyDistance bodyDistance(const KinematicData& data, int body, const ObjectInfo& object) const;
+  /// Gradient with respect to q (size dof()) of a bodyDistance measured in the same `data`.
+  void distanceGradient(const KinematicData& data, int body, const BodyDistance& closest,
+                        Eigen::Ref<Eigen::VectorXd> gradient) const;
 
  private:
   std::vector<std::string> links_;
   std::vector<KinematicJoint> joints_;
   std::vector<int> jointOfChild_;  ///< joint index whose child is link i, -1 for the root
+  /// Per joint, for forwardKinematics: whether its origin has no rotation, and the coordinate
+  /// axis (0..2) its axis is along (-1 when none), with the axis' sign.
+  std::vector<char> originRotates_;
+  std::vector<int> unitAxis_;
+  std::vector<double> unitAxisSign_;
   std::vector<CollisionBody> collision_;
   std::vector<KinematicFrame> frames_;
   std::vector<LinkVisual> visuals_;

@@ -116,6 +116,9 @@ class Evaluator {
   void addCollisions(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
                      Evaluation& out);
   void addInequality(double g, double lambda, double mu, bool derivatives, Evaluation& out);
+  /// sign * q_joint - limit <= 0.
+  void addJointLimit(int joint, double g, double sign, const Multipliers& m, bool derivatives,
+                     Evaluation& out);
   /// A collision constraint whose worst sample lies between q_{t-1} and q_t: its gradient
   /// couples the two steps.
   void addCoupledInequality(int t, double g, double s, const Eigen::VectorXd& distanceGradient,

@@ -17,6 +17,7 @@ class StepCollisions {
     double distance = 0;       ///< smallest signed distance over the samples
     double s = 1;              ///< the sample where it is, in (0, 1]
     Eigen::VectorXd gradient;  ///< of the distance with respect to q at that sample
+    BodyDistance closest;      ///< where the body is closest, at that sample
   };
 
   explicit StepCollisions(const Problem& problem);
@@ -27,10 +28,14 @@ class StepCollisions {
               const std::vector<char>* which = nullptr) const;
 
   /// Evaluates the pairs in `which` (all when null); `atTo` holds forward kinematics at `to`
-  /// (with the problem's floating base).
+  /// (with the problem's floating base). Without `gradients` the results' gradients are left
+  /// for gradient(), which then needs `atTo` unchanged: a planner asks only for the gradients
+  /// of the constraints that are active.
   void evaluate(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const KinematicData& atTo,
-                const std::vector<char>* which = nullptr);
+                const std::vector<char>* which = nullptr, bool gradients = true);
   const PairDistance& result(int pair) const { return results_[pair]; }
+  /// The gradient of a pair's smallest distance, after evaluate() of the same move.
+  const Eigen::VectorXd& gradient(int pair);
 
   static constexpr int kMaxSamples = 64;
 
@@ -39,9 +44,12 @@ class StepCollisions {
 
   const Problem& p_;
   KinematicData data_;
-  Eigen::VectorXd q_, gradient_;
+  double dataSample_ = -1;  ///< the sample data_ holds kinematics of (-1: none)
+  const KinematicData* atTo_ = nullptr;
+  Eigen::VectorXd from_, to_, q_;
   mutable Eigen::VectorXd step_;  ///< |to - from|, workspace of samples()
   std::vector<PairDistance> results_;
+  std::vector<char> hasGradient_;
 };
 
 }  // namespace relact::komo
