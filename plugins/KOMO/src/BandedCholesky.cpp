@@ -9,6 +9,7 @@ void BandedMatrix::resize(int size, int bandwidth) {
   size_ = size;
   p_ = std::min(bandwidth, std::max(size - 1, 0));
   band_.setZero(size_, p_ + 1);
+  columns_.setZero(static_cast<Eigen::Index>(size_) * (p_ + 1));
   first_.resize(static_cast<std::size_t>(size_));
   inverseDiagonal_.resize(static_cast<std::size_t>(size_));
   for (int i = 0; i < size_; ++i) first_[static_cast<std::size_t>(i)] = std::max(0, i - p_);
@@ -46,6 +47,7 @@ bool BandedMatrix::factorize() {
   // Raw pointers: the loops are short (<= p), Eigen's segment overhead would dominate.
   const int w = p_ + 1;
   double* band = band_.data();
+  double* columns = columns_.data();
   // Each row's first nonzero column: L has A's profile, so the sums start there. KOMO's rows
   // of one time step start at the same column, up to n - 1 columns later than the band.
   for (int i = 0; i < size_; ++i) {
@@ -56,16 +58,22 @@ bool BandedMatrix::factorize() {
   }
   for (int i = 0; i < size_; ++i) {
     double* rowI = band + static_cast<std::ptrdiff_t>(i) * w;  // rowI[c] = L(i, i - p + c)
+    // Row i of L is zero before its profile; the column copy may hold an earlier factor there.
+    for (int j = std::max(0, i - p_); j < first_[i]; ++j)
+      columns[static_cast<std::ptrdiff_t>(j) * w + (i - j)] = 0.0;
     // Row i is a forward substitution with the rows above. Once L(i, j) is known it is
     // subtracted from all later entries of the row at once: those updates are independent of
     // each other, where a dot product per entry would be one chain of dependent additions.
     for (int j = first_[i]; j < i; ++j) {
       const double lij = (rowI[j - i + p_] *= inverseDiagonal_[j]);
+      double* columnJ = columns + static_cast<std::ptrdiff_t>(j) * w;  // columnJ[r] = L(j + r, j)
+      columnJ[i - j] = lij;
       if (lij == 0.0) continue;
-      // L(jj, j) for jj = j + 1 .. i - 1, a column of the band: stride w - 1.
-      const double* column = band + static_cast<std::ptrdiff_t>(j + 1) * w + (p_ - 1);
+      // L(jj, j) for jj = j + 1 .. i - 1: contiguous in the column copy, so this vectorises.
+      const double* column = columnJ + 1;
       double* target = rowI + (j + 1 - i + p_);
-      for (int jj = j + 1; jj < i; ++jj, column += w - 1, ++target) *target -= lij * *column;
+      const int count = i - j - 1;
+      for (int r = 0; r < count; ++r) target[r] -= lij * column[r];
       rowI[p_] -= lij * lij;
     }
     const double d = rowI[p_];

@@ -100,6 +100,22 @@ TEST_CASE("banded Cholesky solves like a dense factorisation") {
     A.solveInPlace(x);
     CHECK((x - dense.llt().solve(b)).norm() < 1e-10);
   }
+  // KOMO factorises one matrix again and again, assigned from Hessians whose rows start at
+  // different columns: nothing of an earlier factor may leak into a later one.
+  BandedMatrix factor(40, 8);
+  for (int round = 0; round < 3; ++round) {
+    BandedMatrix M(40, 8);
+    for (int i = 0; i < 40; ++i)
+      for (int j = std::max(0, i - 8); j <= i; ++j)
+        if (round == 1 || (round == 2 && (i + j) % 3 == 0) || i == j) M.at(i, j) = u(rng);
+    M.addToDiagonal(20.0);
+    const Eigen::MatrixXd dense = M.toDense();
+    factor.assign(M);
+    REQUIRE(factor.factorize());
+    Eigen::VectorXd b = Eigen::VectorXd::Random(40), x = b;
+    factor.solveInPlace(x);
+    CHECK((x - dense.llt().solve(b)).norm() < 1e-10);
+  }
   BandedMatrix indefinite(3, 1);
   indefinite.at(0, 0) = 1;
   indefinite.at(1, 0) = 2;

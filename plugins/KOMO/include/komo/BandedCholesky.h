@@ -43,6 +43,10 @@ class BandedMatrix {
   /// Row i holds columns i - p .. i: contiguous rows make the factorisation's dot products
   /// contiguous.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> band_;
+  /// The factor's columns below the diagonal, contiguous (entry j (p + 1) + r is L(j + r, j)),
+  /// written as the rows are factorised: the row updates read a column of L, which in band_
+  /// is strided.
+  Eigen::VectorXd columns_;
   /// Per row, its first nonzero column (set by factorize; the band's edge before).
   std::vector<int> first_;
   std::vector<double> inverseDiagonal_;  ///< 1 / L(i, i), set by factorize
