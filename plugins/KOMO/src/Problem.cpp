@@ -106,8 +106,9 @@ Evaluator::Evaluator(const Problem& problem)
       from_(problem.n),
       step_(problem.n),
       jacobian_(3, problem.n),
-      blockHessian_(problem.n, problem.n),
-      blockGradient_(problem.n),
+      blockHessian_(Eigen::MatrixXd::Zero(problem.n, problem.n)),
+      blockGradient_(Eigen::VectorXd::Zero(problem.n)),
+      feature_(problem.n),
       pairGradient_(2 * problem.n),
       pairHessian_(2 * problem.n, 2 * problem.n),
       collisions_(std::make_unique<StepCollisions>(problem)) {
@@ -170,18 +171,21 @@ void Evaluator::evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool de
 void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out) {
   const int n = p_.n;
   for (const DifferenceTerm& d : p_.differences) {
-    blockGradient_.setZero();  // the feature phi
+    feature_.setZero();
     for (int s = 0; s <= d.order; ++s) {
       const int ts = d.t - s;
       const double c = d.scale * kDifference[d.order][s];
-      blockGradient_ += c * (ts >= 1 ? x.segment((ts - 1) * n, n) : p_.q0);
+      if (ts >= 1)  // not a conditional expression: its two types would make a temporary
+        feature_ += c * x.segment((ts - 1) * n, n);
+      else
+        feature_ += c * p_.q0;
     }
-    out.cost += blockGradient_.squaredNorm();
+    out.cost += feature_.squaredNorm();
     if (!derivatives) continue;
     for (int s = 0; s <= d.order; ++s) {
       const int ts = d.t - s;
       if (ts >= 1)
-        out.gradient.segment((ts - 1) * n, n) += d.scale * kDifference[d.order][s] * blockGradient_;
+        out.gradient.segment((ts - 1) * n, n) += d.scale * kDifference[d.order][s] * feature_;
     }
   }
 }
@@ -189,9 +193,10 @@ void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evalu
 void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
                         Evaluation& out) {
   const KinematicModel& model = p_.model;
-  if (derivatives) {
+  if (blockTouched_) {  // most steps add nothing to their block: it stays zero
     blockHessian_.setZero();
     blockGradient_.setZero();
+    blockTouched_ = false;
   }
   for (const ReachTask& r : p_.reach) {
     if (t < r.tBegin || t > r.tEnd) continue;
@@ -200,6 +205,7 @@ void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, b
     if (!derivatives) continue;
     model.framePositionJacobian(data_, r.frame, jacobian_);
     jacobian_ *= r.weight;
+    blockTouched_ = true;
     blockHessian_.noalias() += jacobian_.transpose() * jacobian_;
     blockGradient_.noalias() += jacobian_.transpose() * e;
   }
@@ -208,7 +214,7 @@ void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, b
     addJointLimit(j, p_.lower[j] - q_[j], -1.0, m, derivatives, out);
   }
   if (!p_.pairs.empty()) addCollisions(t, x, m, derivatives, out);
-  if (derivatives) {
+  if (derivatives && blockTouched_) {
     out.hessian.addDiagonalBlock((t - 1) * p_.n, blockHessian_);
     out.gradient.segment((t - 1) * p_.n, p_.n) += blockGradient_;
   }
@@ -301,6 +307,7 @@ void Evaluator::addJointLimit(int joint, double g, double sign, const Multiplier
   if (a <= 0) return;
   out.merit += 0.5 * m.mu * a * a;
   if (!derivatives) return;
+  blockTouched_ = true;
   blockHessian_(joint, joint) += 0.5 * m.mu;
   blockGradient_[joint] += 0.5 * m.mu * a * sign;
 }
@@ -314,6 +321,7 @@ void Evaluator::addInequality(double g, double lambda, double mu, bool derivativ
   if (a <= 0) return;
   out.merit += 0.5 * mu * a * a;
   if (!derivatives) return;
+  blockTouched_ = true;
   blockHessian_.noalias() += 0.5 * mu * inequalityGradient_ * inequalityGradient_.transpose();
   blockGradient_ += 0.5 * mu * a * inequalityGradient_;
 }

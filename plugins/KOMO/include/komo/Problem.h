@@ -130,6 +130,8 @@ class Evaluator {
   Eigen::VectorXd q_, distanceGradient_, inequalityGradient_, from_, step_;
   Eigen::MatrixXd jacobian_, blockHessian_;
   Eigen::VectorXd blockGradient_;
+  bool blockTouched_ = false;  ///< whether the current step added to blockHessian_/Gradient_
+  Eigen::VectorXd feature_;    ///< one difference term's value
   Eigen::VectorXd pairGradient_;  ///< 2n: with respect to q_{t-1}, then q_t
   Eigen::MatrixXd pairHessian_;
   int constraintIndex_ = 0;
