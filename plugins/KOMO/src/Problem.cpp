@@ -121,7 +121,6 @@ Evaluator::Evaluator(const Problem& problem)
   for (const ReachTask& r : p_.reach)
     for (int t = r.tBegin; t <= r.tEnd; ++t) reachSteps_[static_cast<std::size_t>(t)] = 1;
   lowerBound_.setZero(static_cast<Eigen::Index>(p_.pairs.size()));
-  bodyStep_.setZero(p_.bodyRates.cols());
   constantHessian_.resize(p_.variables(), (p_.k + 1) * n - 1);
   for (const DifferenceTerm& d : p_.differences) {
     for (int s = 0; s <= d.order; ++s) {
@@ -229,16 +228,7 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
     from_ = x.segment((t - 2) * n, n);
   else
     from_ = p_.q0;
-  const double* q = q_.data();
-  double* step = step_.data();
-  for (int j = 0; j < n; ++j) step[j] = std::abs(q[j] - from_[j]);
-  // The move's share of each body's bound, once per body: a body is in a pair per object.
-  for (Eigen::Index b = 0; b < p_.bodyRates.cols(); ++b) {
-    const double* rates = p_.bodyRates.col(b).data();
-    double moved = 0;
-    for (int j = 0; j < n; ++j) moved += rates[j] * step[j];
-    bodyStep_[b] = moved;
-  }
+  for (int j = 0; j < n; ++j) step_[j] = std::abs(q_[j] - from_[j]);
   const int first =
       (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
   bool any = false;
@@ -250,18 +240,12 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
       continue;
     }
     // Every sample of the move is within |q_t - last| + |q_t - q_{t-1}| of the last one. A
-    // plain loop with two sums: Eigen's reductions of dynamic size cost more than the
-    // arithmetic at n = 7, and one sum would wait on each addition.
+    // plain loop: Eigen's reductions of dynamic size cost more than the arithmetic at n = 7.
     const double* rates = p_.bodyRates.col(p_.pairs[i].body).data();
     const double* last = lastConfiguration_.col(slot).data();
-    double moved = bodyStep_[p_.pairs[i].body], other = 0;
-    int j = 0;
-    for (; j + 1 < n; j += 2) {
-      moved += rates[j] * std::abs(q[j] - last[j]);
-      other += rates[j + 1] * std::abs(q[j + 1] - last[j + 1]);
-    }
-    if (j < n) moved += rates[j] * std::abs(q[j] - last[j]);
-    lowerBound_[i] = lastDistance_[slot] - (moved + other);
+    double moved = 0;
+    for (int j = 0; j < n; ++j) moved += rates[j] * (std::abs(q_[j] - last[j]) + step_[j]);
+    lowerBound_[i] = lastDistance_[slot] - moved;
     if (lowerBound_[i] > p_.margin + m.lambda[first + i] / m.mu) measure_[i] = 0;
     any = any || measure_[i];
   }

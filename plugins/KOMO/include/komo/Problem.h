@@ -143,7 +143,6 @@ class Evaluator {
   Eigen::MatrixXd lastConfiguration_;
   std::vector<char> measure_;     ///< per pair of the current step: 1 to measure
   Eigen::VectorXd lowerBound_;    ///< per pair of the current step, when not measured
-  Eigen::VectorXd bodyStep_;      ///< per collision body: bodyRates . |q_t - q_{t-1}|
   std::vector<char> reachSteps_;  ///< per step 0..T: 1 when a reach task needs kinematics
 };
 
