@@ -66,7 +66,9 @@ double closestOnSegmentToBox(const Eigen::Vector3d& a, const Eigen::Vector3d& d,
       break;
     }
   }
-  if (outside2(t) > 0) return t;
+  // Clearly outside (more than 1e-12 m): t is the closest point. Where the segment enters the
+  // box the slope's root is its entry point, outside by rounding only: search inside too.
+  if (outside2(t) > 1e-24) return t;
   // The segment meets the box: minimise the largest face excess.
   auto excess = [&](double s) {
     double e = -HUGE_VAL;
@@ -92,7 +94,7 @@ double closestOnSegmentToBox(const Eigen::Vector3d& a, const Eigen::Vector3d& d,
       if (di != dj) consider((aj - ai) / (di - dj));
     }
   }
-  return best;
+  return bestValue < 0 ? best : t;  // a graze: the outside minimum stands
 }
 
 }  // namespace

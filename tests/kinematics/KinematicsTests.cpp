@@ -242,8 +242,11 @@ TEST_CASE("segment distances to every shape match dense sampling, crossing ones 
       const Eigen::Vector3d centre = o.pose.translation();
       const Eigen::Vector3d a =
           centre + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
-      const Eigen::Vector3d b =
-          k % 10 == 0 ? a : centre + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
+      // Every tenth a point, every tenth an end inside the shape (a capsule's tip in a box).
+      const Eigen::Vector3d offset(coordinate(rng), coordinate(rng), coordinate(rng));
+      Eigen::Vector3d b = centre + offset;
+      if (k % 10 == 0) b = a;
+      if (k % 10 == 5) b = centre + 0.01 * offset;
       const geometry::SegmentDistance s = geometry::segmentToShape(a, b, o.shape, o.pose);
       double sampled = HUGE_VAL;
       const int samples = 4000;
