@@ -106,8 +106,9 @@ Evaluator::Evaluator(const Problem& problem)
       from_(problem.n),
       step_(problem.n),
       jacobian_(3, problem.n),
-      blockHessian_(problem.n, problem.n),
-      blockGradient_(problem.n),
+      blockHessian_(Eigen::MatrixXd::Zero(problem.n, problem.n)),
+      blockGradient_(Eigen::VectorXd::Zero(problem.n)),
+      feature_(problem.n),
       pairGradient_(2 * problem.n),
       pairHessian_(2 * problem.n, 2 * problem.n),
       collisions_(std::make_unique<StepCollisions>(problem)) {
@@ -170,18 +171,21 @@ void Evaluator::evaluate(const Eigen::VectorXd& x, const Multipliers& m, bool de
 void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evaluation& out) {
   const int n = p_.n;
   for (const DifferenceTerm& d : p_.differences) {
-    blockGradient_.setZero();  // the feature phi
+    feature_.setZero();
     for (int s = 0; s <= d.order; ++s) {
       const int ts = d.t - s;
       const double c = d.scale * kDifference[d.order][s];
-      blockGradient_ += c * (ts >= 1 ? x.segment((ts - 1) * n, n) : p_.q0);
+      if (ts >= 1)  // not a conditional expression: its two types would make a temporary
+        feature_ += c * x.segment((ts - 1) * n, n);
+      else
+        feature_ += c * p_.q0;
     }
-    out.cost += blockGradient_.squaredNorm();
+    out.cost += feature_.squaredNorm();
     if (!derivatives) continue;
     for (int s = 0; s <= d.order; ++s) {
       const int ts = d.t - s;
       if (ts >= 1)
-        out.gradient.segment((ts - 1) * n, n) += d.scale * kDifference[d.order][s] * blockGradient_;
+        out.gradient.segment((ts - 1) * n, n) += d.scale * kDifference[d.order][s] * feature_;
     }
   }
 }
@@ -189,9 +193,10 @@ void Evaluator::addDifferences(const Eigen::VectorXd& x, bool derivatives, Evalu
 void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
                         Evaluation& out) {
   const KinematicModel& model = p_.model;
-  if (derivatives) {
+  if (blockTouched_) {  // most steps add nothing to their block: it stays zero
     blockHessian_.setZero();
     blockGradient_.setZero();
+    blockTouched_ = false;
   }
   for (const ReachTask& r : p_.reach) {
     if (t < r.tBegin || t > r.tEnd) continue;
@@ -200,18 +205,16 @@ void Evaluator::addStep(int t, const Eigen::VectorXd& x, const Multipliers& m, b
     if (!derivatives) continue;
     model.framePositionJacobian(data_, r.frame, jacobian_);
     jacobian_ *= r.weight;
+    blockTouched_ = true;
     blockHessian_.noalias() += jacobian_.transpose() * jacobian_;
     blockGradient_.noalias() += jacobian_.transpose() * e;
   }
   for (int j : p_.limitedJoints) {
-    inequalityGradient_.setZero();
-    inequalityGradient_[j] = 1.0;
-    addInequality(q_[j] - p_.upper[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
-    inequalityGradient_[j] = -1.0;
-    addInequality(p_.lower[j] - q_[j], m.lambda[constraintIndex_], m.mu, derivatives, out);
+    addJointLimit(j, q_[j] - p_.upper[j], 1.0, m, derivatives, out);
+    addJointLimit(j, p_.lower[j] - q_[j], -1.0, m, derivatives, out);
   }
   if (!p_.pairs.empty()) addCollisions(t, x, m, derivatives, out);
-  if (derivatives) {
+  if (derivatives && blockTouched_) {
     out.hessian.addDiagonalBlock((t - 1) * p_.n, blockHessian_);
     out.gradient.segment((t - 1) * p_.n, p_.n) += blockGradient_;
   }
@@ -221,8 +224,11 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
   const int n = p_.n;
   const int pairs = static_cast<int>(p_.pairs.size());
   if (pairs == 0) return false;
-  from_ = t >= 2 ? x.segment((t - 2) * n, n) : p_.q0;
-  step_ = (q_ - from_).cwiseAbs();
+  if (t >= 2)
+    from_ = x.segment((t - 2) * n, n);
+  else
+    from_ = p_.q0;
+  for (int j = 0; j < n; ++j) step_[j] = std::abs(q_[j] - from_[j]);
   const int first =
       (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
   bool any = false;
@@ -250,7 +256,7 @@ void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& 
                               Evaluation& out) {
   const int pairs = static_cast<int>(p_.pairs.size());
   if (std::find(measure_.begin(), measure_.end(), 1) != measure_.end())
-    collisions_->evaluate(from_, q_, data_, &measure_);
+    collisions_->evaluate(from_, q_, data_, &measure_, false);
   for (int i = 0; i < pairs; ++i) {
     const double lambda = m.lambda[constraintIndex_];
     if (!measure_[i]) {  // g <= margin - lowerBound < -lambda/mu: inactive, exactly as measured
@@ -261,12 +267,15 @@ void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& 
     const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
     lastDistance_[slot] = r.distance;
     lastConfiguration_.col(slot) = q_;
+    const double g = p_.margin - r.distance;
+    // Only an active constraint needs its gradient, and only then is it computed.
+    const bool active = derivatives && g + lambda / m.mu > 0;
     if (r.s < 1.0 && t >= 2) {
-      addCoupledInequality(t, p_.margin - r.distance, r.s, r.gradient, lambda, m.mu, derivatives,
-                           out);
+      addCoupledInequality(t, g, r.s, active ? collisions_->gradient(i) : r.gradient, lambda, m.mu,
+                           active, out);
     } else {
-      inequalityGradient_ = -r.s * r.gradient;  // q_0 is fixed: only q_t moves the sample
-      addInequality(p_.margin - r.distance, lambda, m.mu, derivatives, out);
+      if (active) inequalityGradient_ = -r.s * collisions_->gradient(i);  // q_0 is fixed
+      addInequality(g, lambda, m.mu, active, out);
     }
   }
 }
@@ -288,6 +297,21 @@ void Evaluator::addCoupledInequality(int t, double g, double s,
   out.gradient.segment((t - 2) * n, 2 * n) += 0.5 * mu * a * pairGradient_;
 }
 
+void Evaluator::addJointLimit(int joint, double g, double sign, const Multipliers& m,
+                              bool derivatives, Evaluation& out) {
+  // Its gradient is sign at `joint`: a diagonal entry of the Hessian, no vector products.
+  const double lambda = m.lambda[constraintIndex_];
+  out.g[constraintIndex_++] = g;
+  out.maxViolation = std::max(out.maxViolation, g);
+  const double a = g + lambda / m.mu;
+  if (a <= 0) return;
+  out.merit += 0.5 * m.mu * a * a;
+  if (!derivatives) return;
+  blockTouched_ = true;
+  blockHessian_(joint, joint) += 0.5 * m.mu;
+  blockGradient_[joint] += 0.5 * m.mu * a * sign;
+}
+
 void Evaluator::addInequality(double g, double lambda, double mu, bool derivatives,
                               Evaluation& out) {
   out.g[constraintIndex_++] = g;
@@ -297,6 +321,7 @@ void Evaluator::addInequality(double g, double lambda, double mu, bool derivativ
   if (a <= 0) return;
   out.merit += 0.5 * mu * a * a;
   if (!derivatives) return;
+  blockTouched_ = true;
   blockHessian_.noalias() += 0.5 * mu * inequalityGradient_ * inequalityGradient_.transpose();
   blockGradient_ += 0.5 * mu * a * inequalityGradient_;
 }

@@ -116,6 +116,9 @@ class Evaluator {
   void addCollisions(int t, const Eigen::VectorXd& x, const Multipliers& m, bool derivatives,
                      Evaluation& out);
   void addInequality(double g, double lambda, double mu, bool derivatives, Evaluation& out);
+  /// sign * q_joint - limit <= 0.
+  void addJointLimit(int joint, double g, double sign, const Multipliers& m, bool derivatives,
+                     Evaluation& out);
   /// A collision constraint whose worst sample lies between q_{t-1} and q_t: its gradient
   /// couples the two steps.
   void addCoupledInequality(int t, double g, double s, const Eigen::VectorXd& distanceGradient,
@@ -127,6 +130,8 @@ class Evaluator {
   Eigen::VectorXd q_, distanceGradient_, inequalityGradient_, from_, step_;
   Eigen::MatrixXd jacobian_, blockHessian_;
   Eigen::VectorXd blockGradient_;
+  bool blockTouched_ = false;  ///< whether the current step added to blockHessian_/Gradient_
+  Eigen::VectorXd feature_;    ///< one difference term's value
   Eigen::VectorXd pairGradient_;  ///< 2n: with respect to q_{t-1}, then q_t
   Eigen::MatrixXd pairHessian_;
   int constraintIndex_ = 0;
