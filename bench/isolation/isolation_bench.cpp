@@ -2,7 +2,7 @@
 // activities in process and in a relact-worker at 100 Hz (10 ms between ticks, so the worker
 // sleeps between them as in a realtime run), the floor under that (a bare futex round trip to a
 // forked process), a worker's start, and a crash's way to its fact.
-// Usage: isolation_bench [--repeats N]
+// Usage: isolation_bench [--repeats N] [--spin-us US]   (--spin-us: the fast path's kernel.worker_spin_us)
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -38,6 +38,9 @@ double median(std::vector<double> v) {
 /// isolated with the fast path (kernel.worker_spin_us at its default).
 enum class Mode { InProcess, Futex, FastPath };
 
+/// --spin-us N: the fast path's kernel.worker_spin_us (default: the key's default).
+double g_fastPathSpinUs = KernelSettings{}.workerSpinUs;
+
 std::unique_ptr<Kernel> makeKernel(Mode mode) {
   const bool isolated = mode != Mode::InProcess;
   KernelOptions o;
@@ -51,7 +54,7 @@ std::unique_ptr<Kernel> makeKernel(Mode mode) {
   s.kernel.rateHz = 100;
   s.kernel.clock = ClockMode::Lockstep;
   s.kernel.stepBudget = 1.0;  // nothing to log here
-  if (mode == Mode::Futex) s.kernel.workerSpinUs = 0;
+  s.kernel.workerSpinUs = mode == Mode::Futex ? 0 : g_fastPathSpinUs;
   k->load(s);
   return k;
 }
@@ -188,14 +191,17 @@ CrashTiming crash(bool worker) {
 
 int main(int argc, char** argv) {
   int repeats = 5;
-  for (int i = 1; i + 1 < argc; ++i)
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--spin-us") == 0) g_fastPathSpinUs = std::atof(argv[i + 1]);
+  }
   const int ticks = 200;
   std::printf("isolation benchmark: medians of %d alternating runs, %d ticks each\n", repeats,
               ticks);
-  std::printf("  (isolated: futex = kernel.worker_spin_us 0; fast path = its default, %.0f us;\n"
+  std::printf("  (isolated: futex = kernel.worker_spin_us 0; fast path = %.0f us%s;\n"
               "   the fast path needs 2 CPUs: pinned to one it is the futex)\n",
-              KernelSettings{}.workerSpinUs);
+              g_fastPathSpinUs,
+              g_fastPathSpinUs == KernelSettings{}.workerSpinUs ? ", its default" : "");
   struct Row {
     int activities;
     std::chrono::microseconds pause;
