@@ -395,7 +395,9 @@ void addScaled(SimTK::Vector& x, double h, const SimTK::Vector& y) {
 // per step: the driver samples the state once per step, like a real 1 kHz controller.
 void SimWorld::Impl::semiExplicitStep() {
   system.realize(state, SimTK::Stage::Acceleration);
-  addScaled(state.updU(), step, state.getUDot());
+  // udot first: updU() drops the state below Acceleration, and argument order is the compiler's.
+  const SimTK::Vector& udot = state.getUDot();
+  addScaled(state.updU(), step, udot);
   // qdot = N(q) u_new needs only the positions; realizing Velocity here would compute velocity
   // kinematics that the next step recomputes for the new q anyway.
   matter.multiplyByN(state, false, state.getU(), qdot);
