@@ -20,7 +20,7 @@ namespace {
 
 const char* kUsage =
     "usage: kernel_bench [--repeats N] [--jitter-seconds S] [--jitter-repeats N]\n"
-    "                    [--jitter-modes off,fifo,spin,on,floor (on:US, spin:US)] [--priority P] "
+    "                    [--jitter-modes off,fifo,spin,on,poll,floor (on:US, spin:US)] [--priority P] "
     "[--spin-us US]\n"
     "                    [--jitter-only]\n"
     "  modes: off = normal scheduler, sleep only; fifo = SCHED_FIFO + locked memory, sleep only;\n"
@@ -98,16 +98,18 @@ std::vector<JitterMode> jitterModes(const std::string& list, int priority, doubl
       modeSpinUs = std::atof(name.c_str() + colon + 1);
       name = name.substr(0, colon);
     }
-    bool fifo = name == "fifo" || name == "on" || name == "floor";
-    bool spin = name == "spin" || name == "on";
+    const bool poll = name == "poll";  // "on", and idle CPUs poll (cpu_latency_us: 0)
+    bool fifo = name == "fifo" || name == "on" || name == "floor" || poll;
+    bool spin = name == "spin" || name == "on" || poll;
     if (!fifo && !spin && name != "off") {
-      std::fprintf(stderr, "kernel_bench: unknown jitter mode '%s' (off, fifo, spin, on, floor)\n",
+      std::fprintf(stderr,
+                   "kernel_bench: unknown jitter mode '%s' (off, fifo, spin, on, poll, floor)\n",
                    name.c_str());
       std::exit(2);
     }
     modes.push_back(
         {spin && modeSpinUs != spinUs ? name + ":" + std::to_string(int(modeSpinUs)) : name,
-         RealtimeSettings{fifo ? priority : 0, fifo, spin ? modeSpinUs * 1e-6 : 0}});
+         RealtimeSettings{fifo ? priority : 0, fifo, spin ? modeSpinUs * 1e-6 : 0, poll ? 0 : -1}});
   }
   return modes;
 }

@@ -1,5 +1,6 @@
 #include "core/RealtimeScheduling.h"
 
+#include <fcntl.h>
 #include <malloc.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
@@ -7,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -76,9 +78,11 @@ RealtimeScheduling::RealtimeScheduling(const RealtimeSettings& settings)
   sched_getparam(0, &oldParam_);
   if (settings.priority > 0) enterFifo(settings.priority);
   if (settings.lockMemory) lockMemory();
+  if (settings.cpuLatencyUs >= 0) holdCpuLatency(settings.cpuLatencyUs);
 }
 
 RealtimeScheduling::~RealtimeScheduling() {
+  if (latencyFd_ >= 0) close(latencyFd_);  // closing the file withdraws the request
   // By thread id: the thread that ticked may have ended; then this fails harmlessly (ESRCH).
   if (fifo_) sched_setscheduler(thread_, oldPolicy_ < 0 ? SCHED_OTHER : oldPolicy_, &oldParam_);
   if (!memoryLocked_) return;
@@ -150,6 +154,23 @@ void RealtimeScheduling::lockMemory() {
   prefaultHeap();
 }
 
+void RealtimeScheduling::holdCpuLatency(int microseconds) {
+  const char* path = "/dev/cpu_dma_latency";
+  const int fd = open(path, O_WRONLY | O_CLOEXEC);
+  const std::int32_t value = microseconds;
+  if (fd >= 0 && write(fd, &value, sizeof value) == static_cast<ssize_t>(sizeof value)) {
+    latencyFd_ = fd;
+    latencyUs_ = microseconds;
+    return;
+  }
+  const int error = errno;
+  if (fd >= 0) close(fd);
+  warnings_.push_back("realtime: CPU wake-up latency " + std::to_string(microseconds) +
+                      " us not held: " + path + ": " + std::strerror(error) +
+                      (error == EACCES ? " (root, or write access to that file, is needed)" : "") +
+                      "; idle CPUs may wake late (docs/realtime.md)");
+}
+
 std::string RealtimeScheduling::summary() const {
   std::string s = fifo_ ? "SCHED_FIFO priority " + std::to_string(priority_) : "normal scheduler";
   if (memoryLocked_)
@@ -158,6 +179,7 @@ std::string RealtimeScheduling::summary() const {
     s += ", " + memoryNote_;
   else
     s += ", memory not locked";
+  if (latencyFd_ >= 0) s += ", CPU wake-up latency held at " + std::to_string(latencyUs_) + " us";
   return s;
 }
 

@@ -27,10 +27,13 @@ class RealtimeScheduling {
   const std::vector<std::string>& warnings() const { return warnings_; }
   bool fifo() const { return fifo_; }
   bool memoryLocked() const { return memoryLocked_; }
+  /// Whether the CPUs' wake-up latency is held at the settings' `cpuLatencyUs`.
+  bool cpuLatencyHeld() const { return latencyFd_ >= 0; }
 
  private:
   void enterFifo(int priority);
   void lockMemory();
+  void holdCpuLatency(int microseconds);
 
   pid_t thread_ = 0;
   int oldPolicy_ = SCHED_OTHER;
@@ -39,6 +42,8 @@ class RealtimeScheduling {
   int priority_ = 0;
   bool memoryLocked_ = false;
   std::string memoryNote_;
+  int latencyFd_ = -1;  // the PM QoS request lasts while this file stays open
+  int latencyUs_ = 0;
   std::vector<std::string> warnings_;
 };
 

@@ -12,6 +12,10 @@ struct RealtimeSettings {
   /// Wall seconds before each deadline at which the sleep ends and a busy wait takes over, so
   /// that the wake-up latency of the machine does not make the tick late; 0: sleep only.
   double spinSeconds = 200e-6;
+  /// Microseconds the CPUs may take to wake from idle while the run lasts, held through
+  /// /dev/cpu_dma_latency (0: they poll instead of halting, which on a virtual machine also keeps
+  /// the host from descheduling an idle vCPU); negative: the machine's idle states are left alone.
+  int cpuLatencyUs = -1;
 };
 
 }  // namespace relact::internal

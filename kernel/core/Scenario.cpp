@@ -90,10 +90,11 @@ class ScenarioReader {
       if (!node.boolean()) r = RealtimeSettings{0, false, 0.0};
       return r;
     }
-    node.checkKeys({"priority", "lock_memory", "spin_us"});
+    node.checkKeys({"priority", "lock_memory", "spin_us", "cpu_latency_us"});
     if (node.has("priority")) r.priority = node["priority"].integer(0, 99);
     if (node.has("lock_memory")) r.lockMemory = node["lock_memory"].boolean();
     if (node.has("spin_us")) r.spinSeconds = node["spin_us"].nonNegative() * 1e-6;
+    if (node.has("cpu_latency_us")) r.cpuLatencyUs = node["cpu_latency_us"].integer(0, 1000000);
     return r;
   }
 

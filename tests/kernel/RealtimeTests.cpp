@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -92,13 +93,16 @@ TEST_CASE("kernel.realtime: the defaults, a map of settings, false, and bad valu
   CHECK(d.priority == 80);
   CHECK(d.lockMemory);
   CHECK(d.spinSeconds == doctest::Approx(200e-6));
+  CHECK(d.cpuLatencyUs == -1);
 
-  RealtimeSettings m =
-      scenarioOf("kernel: { realtime: { priority: 10, lock_memory: false, spin_us: 50 } }\n")
-          .kernel.realtime;
+  RealtimeSettings m = scenarioOf(
+                           "kernel: { realtime: { priority: 10, lock_memory: false, spin_us: 50, "
+                           "cpu_latency_us: 0 } }\n")
+                           .kernel.realtime;
   CHECK(m.priority == 10);
   CHECK_FALSE(m.lockMemory);
   CHECK(m.spinSeconds == doctest::Approx(50e-6));
+  CHECK(m.cpuLatencyUs == 0);
 
   RealtimeSettings off = scenarioOf("kernel: { realtime: false }\n").kernel.realtime;
   CHECK(off.priority == 0);
@@ -109,6 +113,8 @@ TEST_CASE("kernel.realtime: the defaults, a map of settings, false, and bad valu
             .find("kernel.realtime.priority must be an integer in [0, 99]") != std::string::npos);
   CHECK(errorOf("kernel: { realtime: { spin_us: -5 } }\n").find("kernel.realtime.spin_us") !=
         std::string::npos);
+  CHECK(errorOf("kernel: { realtime: { cpu_latency_us: -1 } }\n")
+            .find("kernel.realtime.cpu_latency_us") != std::string::npos);
   CHECK(errorOf("kernel: { realtime: { prio: 5 } }\n").find("unknown key 'prio'") !=
         std::string::npos);
 }
@@ -204,6 +210,38 @@ TEST_CASE("SCHED_FIFO for the ticking thread only, given back at the end; or a w
   CHECK_FALSE(none.fifo());
   CHECK(none.warnings().empty());
   CHECK(none.summary() == "normal scheduler, memory not locked");
+}
+
+namespace {
+
+/// The machine-wide CPU wake-up latency limit in µs, as /dev/cpu_dma_latency reads; -1 if unknown.
+int cpuLatencyLimit() {
+  std::int32_t value = -1;
+  std::ifstream in("/dev/cpu_dma_latency", std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(&value), sizeof value)) return -1;
+  return value;
+}
+
+}  // namespace
+
+TEST_CASE("kernel.realtime.cpu_latency_us is held while the run lasts, or a warning") {
+  const int before = cpuLatencyLimit();
+  {
+    RealtimeScheduling rt(RealtimeSettings{0, false, 0, 0});
+    if (rt.cpuLatencyHeld()) {
+      CHECK(cpuLatencyLimit() == 0);
+      CHECK(rt.summary() == "normal scheduler, memory not locked, CPU wake-up latency held at 0 us");
+      CHECK(rt.warnings().empty());
+    } else {
+      REQUIRE(rt.warnings().size() == 1);
+      CHECK(rt.warnings()[0].find("CPU wake-up latency 0 us not held: /dev/cpu_dma_latency") !=
+            std::string::npos);
+      CHECK(rt.summary() == "normal scheduler, memory not locked");
+    }
+  }
+  CHECK(cpuLatencyLimit() == before);  // the request ends with the run
+  RealtimeScheduling untouched(RealtimeSettings{0, false, 0});
+  CHECK_FALSE(untouched.cpuLatencyHeld());
 }
 
 namespace {
