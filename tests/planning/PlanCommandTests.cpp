@@ -1,28 +1,16 @@
 // `relact plan`: the --json line, --trace, and exit 2 on bad input.
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <regex>
-#include <sys/wait.h>
 
 #include "PlanningTestSupport.h"
 
 namespace {
 
-struct Output {
-  int status;
-  std::string text;
-};
+using relact::internal::testing::CommandOutput;
 
-Output run(const std::string& arguments) {
-  std::string command = std::string(RELACT_BINARY) + " plan " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string text;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) text += buffer.data();
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+CommandOutput run(const std::string& arguments) {
+  return relact::internal::testing::runRelact("plan " + arguments);
 }
 
 std::string lastLine(const std::string& text) {
@@ -37,7 +25,7 @@ const std::string kDomains = std::string(RELACT_SOURCE_DIR) + "/configs/planning
 
 TEST_SUITE("planning.command") {
   TEST_CASE("--json ends the output with the summary line") {
-    Output out = run(kDomains + "trap.g --solver mcts --episodes 3 --seed 2 --rollouts 200 --json");
+    CommandOutput out = run(kDomains + "trap.g --solver mcts --episodes 3 --seed 2 --rollouts 200 --json");
     CHECK(out.status == 0);
     std::regex line(
         R"(\{"episodes":3,"success_rate":1,"mean_duration":3\.5,"mean_return":6\.3,)"
@@ -46,7 +34,7 @@ TEST_SUITE("planning.command") {
   }
 
   TEST_CASE("--trace prints each decision, outcome and time") {
-    Output out = run(kDomains + "two_actions.g --solver exact --trace");
+    CommandOutput out = run(kDomains + "two_actions.g --solver exact --trace");
     CHECK(out.status == 0);
     CHECK(out.text.find("episode 1 decision 1 t=0: quickGrasp handL objA") != std::string::npos);
     CHECK(out.text.find("WAIT (1.5 s) ended (quick handL objA) outcome") != std::string::npos);
@@ -56,7 +44,7 @@ TEST_SUITE("planning.command") {
     std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
                        "/relact_plan_bad.g";
     std::ofstream(path) << "a\nSTART_STATE { (a b) }\n";
-    Output bad = run(path);
+    CommandOutput bad = run(path);
     CHECK(bad.status == 2);
     CHECK(bad.text.find(path + ":2:15: ") != std::string::npos);
     CHECK(run(kDomains + "trap.g --solver greedy").status == 2);

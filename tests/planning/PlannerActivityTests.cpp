@@ -1,30 +1,15 @@
 // The built-in Planner activity in the kernel: without a robot, with bad parameters, and the loop
 // on the simulated arm (configs/planning/robot.yaml), twice, with identical event logs.
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "PlanningTestSupport.h"
 
 namespace {
 
-struct Output {
-  int status;
-  std::string text;
-};
-
-Output runRelact(const std::string& arguments) {
-  std::string command = std::string(RELACT_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string text;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) text += buffer.data();
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
-}
+using relact::internal::testing::CommandOutput;
+using relact::internal::testing::runRelact;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -45,7 +30,7 @@ const std::string kData = std::string(RELACT_SOURCE_DIR) + "/tests/planning/data
 TEST_SUITE("planning.planner") {
   TEST_CASE("without a robot the go-facts' times pass with the kernel's and QUIT converges") {
     std::string events = tmp("sim.jsonl");
-    Output out = runRelact("run " + kData + "planner_sim.yaml --quiet --events " + events);
+    CommandOutput out = runRelact("run " + kData + "planner_sim.yaml --quiet --events " + events);
     CHECK_MESSAGE(out.status == 0, out.text);
     std::string log = slurp(events);
     CHECK(log.find("\"(decision slowFit p1)\"") != std::string::npos);
@@ -56,7 +41,7 @@ TEST_SUITE("planning.planner") {
 
   TEST_CASE("bad parameters are errors naming the activity, the key, the type and the value") {
     std::string state = tmp("bad.state");
-    Output out = runRelact("run " + kData + "planner_bad_param.yaml --quiet --final-state " + state);
+    CommandOutput out = runRelact("run " + kData + "planner_bad_param.yaml --quiet --final-state " + state);
     CHECK(out.status == 1);
     std::string facts = slurp(state);
     CHECK(facts.find("(error Planner){ msg=\"Planner: unknown parameter 'budget' (given 5;") !=
@@ -70,9 +55,9 @@ TEST_SUITE("planning.planner") {
   TEST_CASE("on the arm: a blocked reach fails with moveerr, the counts change, objB instead") {
     std::string scenario = std::string(RELACT_SOURCE_DIR) + "/configs/planning/robot.yaml";
     std::string first = tmp("robot1.jsonl"), second = tmp("robot2.jsonl");
-    Output a = runRelact("run " + scenario + " --quiet --events " + first);
+    CommandOutput a = runRelact("run " + scenario + " --quiet --events " + first);
     REQUIRE_MESSAGE(a.status == 0, a.text);
-    Output b = runRelact("run " + scenario + " --quiet --events " + second);
+    CommandOutput b = runRelact("run " + scenario + " --quiet --events " + second);
     CHECK(b.status == 0);
     std::string log = slurp(first);
     CHECK(log == slurp(second));  // lockstep runs repeat exactly

@@ -2,7 +2,10 @@
 // What the planning suites share: domains from configs/planning, decisions by name, and a chance
 // that takes the outcomes a test prescribes.
 #include <doctest/doctest.h>
+#include <sys/wait.h>
 
+#include <array>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +14,24 @@
 #include "planning/RapSimulator.h"
 
 namespace relact::internal::testing {
+
+/// What a `relact` command printed (stdout and stderr together) and its exit status.
+struct CommandOutput {
+  int status;
+  std::string text;
+};
+
+/// Runs `relact ARGUMENTS` (the binary of this build) and waits for it.
+inline CommandOutput runRelact(const std::string& arguments) {
+  std::string command = std::string(RELACT_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string text;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) text += buffer.data();
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
 
 inline std::shared_ptr<Domain> domainFile(const std::string& name) {
   return std::make_shared<Domain>(loadDomain(std::string(RELACT_SOURCE_DIR) + "/configs/planning/" + name));
