@@ -344,6 +344,7 @@ struct Workload {
   void (*writeFacts)(std::ostream& out, int n);
   long (*factsAtEnd)(int n);
   long (*firings)(int n);
+  bool yamlBlock = false;  // the `facts:` list as one `|` block of original-format facts
 };
 
 /// A chain of n `next` facts and a token at its start.
@@ -370,6 +371,8 @@ void negationFacts(std::ostream& out, int n) {
 const Workload kWorkloads[] = {
     {"load", "", "", false, chainFacts, [](int n) { return n + 1L; }, [](int) { return 0L; }},
     {"yaml", "", "", true, chainFacts, [](int n) { return n + 1L; }, [](int) { return 0L; }},
+    {"yamlblock", "", "", true, chainFacts, [](int n) { return n + 1L; }, [](int) { return 0L; },
+     true},
     // A sequential retract-and-assert chain: n firings, each in its own chaining iteration.
     {"chain", "Rule walk { X, Y, { (at X) (next X Y) } { (at X)! (at Y) } }\n",
      "(defrule walk ?f <- (at ?x) (next ?x ?y) => (retract ?f) (assert (at ?y)))\n", false,
@@ -407,8 +410,9 @@ std::string writeFactFile(const Workload& w, int n, bool yaml) {
   std::ostringstream facts;
   w.writeFacts(facts, n);
   std::istringstream lines(facts.str());
-  out << "name: bench\nfacts:\n";
-  for (std::string line; std::getline(lines, line);) out << "  - \"" << line << "\"\n";
+  out << "name: bench\nfacts:" << (w.yamlBlock ? " |" : "") << "\n";
+  for (std::string line; std::getline(lines, line);)
+    out << (w.yamlBlock ? "  " + line : "  - \"" + line + "\"") << "\n";
   return path;
 }
 
@@ -419,7 +423,8 @@ int processMode(const std::string& name, const std::string& path) {
   if (!w) return 2;
   RelationalState state;
   if (w->yaml) {
-    for (const Fact& fact : loadScenario(path).facts) state.add(fact);
+    const Scenario scenario = loadScenario(path);  // as the kernel: facts interned from text
+    scenario.facts.applyTo(state);
   } else {
     applyFactFile(state, path);  // parsed and interned straight into the state
   }

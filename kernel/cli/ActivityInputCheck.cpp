@@ -1,6 +1,7 @@
 #include "cli/ActivityInputCheck.h"
 
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "TrajectoryReader.h"
@@ -18,17 +19,16 @@ std::string resolve(const std::string& base, const std::string& path) {
   return p.is_absolute() ? p.string() : (fs::path(base) / p).lexically_normal().string();
 }
 
-/// Every fact a run of the scenario can add by itself, in a stable order.
-std::vector<const Fact*> factsARunCanAdd(const Scenario& s) {
-  std::vector<const Fact*> out;
-  for (const Fact& f : s.facts) out.push_back(&f);
-  for (const Fact& f : s.rules.facts()) out.push_back(&f);
+/// Visits every fact a run of the scenario can add by itself, in a stable order (the
+/// scenario's facts one at a time: there may be 10^6 of them).
+void forEachFactARunCanAdd(const Scenario& s, const std::function<void(const Fact&)>& visit) {
+  for (const Fact& f : s.facts) visit(f);
+  for (const Fact& f : s.rules.facts()) visit(f);
   for (const Rule& r : s.rules)
     for (const Fact& f : r.effects)
-      if (!f.negated) out.push_back(&f);
+      if (!f.negated) visit(f);
   for (const ScriptedEvent& e : s.events)
-    if (e.fact && !e.fact->negated) out.push_back(&*e.fact);
-  return out;
+    if (e.fact && !e.fact->negated) visit(*e.fact);
 }
 
 }  // namespace
@@ -38,14 +38,15 @@ std::vector<std::string> checkActivityInputs(const Scenario& scenario, const std
   std::vector<std::string> problems;
   std::set<std::string> seen;  // a file named by several facts is read once
   relact::Robot* robot = world ? world->robot() : nullptr;
-  for (const Fact* f : factsARunCanAdd(scenario)) {
-    if (f->symbols.empty()) continue;
+  forEachFactARunCanAdd(scenario, [&](const Fact& fact) {
+    const Fact* f = &fact;
+    if (f->symbols.empty()) return;
     const std::string& type = f->symbols.front();
     if (type == "KOMO") {
       auto specs = f->params.string("specs");
-      if (!specs) continue;  // KOMO itself reports the missing parameter as (fileerr KOMO)
+      if (!specs) return;  // KOMO itself reports the missing parameter as (fileerr KOMO)
       const std::string path = resolve(scenario.dir, *specs);
-      if (!seen.insert(path).second) continue;
+      if (!seen.insert(path).second) return;
       try {
         komo::loadSpecs(path);
       } catch (const komo::SpecsError& e) {
@@ -53,14 +54,14 @@ std::vector<std::string> checkActivityInputs(const Scenario& scenario, const std
       }
     } else if (type == "runTrajectory" && robot) {
       const std::string path = resolve(outputDir, f->params.stringOr("file", "trajectory.dat"));
-      if (!fs::exists(path) || !seen.insert(path).second) continue;
+      if (!fs::exists(path) || !seen.insert(path).second) return;
       try {
         runtrajectory::readTrajectory(path, robot->model().jointNames());
       } catch (const relact::FileException& e) {
         problems.push_back(std::string(e.what()) + " (trajectory named by " + toString(*f) + ")");
       }
     }
-  }
+  });
   return problems;
 }
 

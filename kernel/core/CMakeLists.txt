@@ -19,6 +19,7 @@ add_library(relact_kernel STATIC
   KernelRealtime.cpp
   KernelRecorder.cpp
   Scenario.cpp
+  ScenarioFacts.cpp
   ScenarioWarnings.cpp
   ScriptedEvents.cpp
   ShareSection.cpp

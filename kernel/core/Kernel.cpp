@@ -151,7 +151,7 @@ void Kernel::warnAboutUnknownIsolatedTypes() {
 
 void Kernel::applyInitialFacts() {
   for (const Fact& f : scenario_.rules.facts()) state_.apply(f);  // facts in rule files
-  for (const Fact& f : scenario_.facts) state_.apply(f);
+  state_.withExclusive([this](RelationalState& s) { scenario_.facts.applyTo(s); });  // no Fact each
   for (const auto& [action, activity] : scenario_.planningActions) {  // read by the Planner
     Fact f{{"planning_action", action}, {}, std::nullopt, false};
     f.params.set("activity", activity);

@@ -7,12 +7,10 @@
 namespace relact::internal {
 
 std::vector<std::string> Kernel::configureInitialActivities() {
-  std::vector<Fact> initial = scenario_.facts;
-  initial.insert(initial.end(), scenario_.rules.facts().begin(), scenario_.rules.facts().end());
   std::vector<std::string> failed;
-  for (const Fact& fact : initial) {
+  auto configure = [&](const Fact& fact) {
     const ActivityType* type = fact.negated ? nullptr : loader_.find(fact.symbols.front());
-    if (!type) continue;
+    if (!type) return;
     ActivityHost host(services(), fact, *type);
     host.configureOnly();
     const int state = host.stateNumber();
@@ -22,7 +20,9 @@ std::vector<std::string> Kernel::configureInitialActivities() {
       for (const std::string& text : query(pattern.tupleString())) failed.push_back(text);
     }
     host.stop(options_.workerStopTimeout);
-  }
+  };
+  for (const Fact& fact : scenario_.facts) configure(fact);  // one at a time: may be 10^6
+  for (const Fact& fact : scenario_.rules.facts()) configure(fact);
   return failed;
 }
 

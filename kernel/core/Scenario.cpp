@@ -1,6 +1,7 @@
 #include "core/Scenario.h"
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/ShareSection.h"
 #include "relational/FactParser.h"
@@ -27,7 +28,7 @@ class ScenarioReader {
     if (root.has("world") && !root["world"].isNull()) s.world = parseWorldSpec(root["world"]);
     if (root.has("kernel")) s.kernel = readKernel(root["kernel"]);
     if (root.has("plugins")) readPlugins(root["plugins"], s);
-    if (root.has("facts")) s.facts = readFacts(root["facts"]);
+    if (root.has("facts")) s.facts = readFactList(root["facts"]);
     if (root.has("rules_files"))
       for (const std::string& f : root["rules_files"].strings())
         s.rules.append(loadRuleFile(resolve(s.dir, f)));
@@ -118,6 +119,84 @@ class ScenarioReader {
     }
   }
 
+  /// `facts:` as ScenarioFacts: a list of scalars, one fact each (read without a node or a Fact
+  /// per item), or one scalar, a fact or (with line breaks, a `|` block) a fact text.
+  ScenarioFacts readFactList(const ConfigNode& node) {
+    ScenarioFacts facts;
+    if (node.isScalar()) {
+      const std::string text = node.string();
+      if (text.find('\n') == std::string::npos) {
+        checkOneFact(node, {text, node.line(), node.column(), node.quoted()});
+        facts.appendText(text, 1, text.find('#') == std::string::npos);
+      } else {
+        facts.appendText(text, checkFactText(node, text), true);
+      }
+      return facts;
+    }
+    node.forEachScalarItem([&](std::size_t index, const ConfigNode::ScalarItem& item) {
+      checkOneFact(node[index], item);
+      // '#' starts a comment in a fact text but not in one fact: such an item keeps parseFact's
+      // reading.
+      facts.appendText(item.text, 1, item.text.find('#') == std::string_view::npos);
+    });
+    return facts;
+  }
+
+  /// `item`, the scalar of `node` (a node made only for an error), must be one fact, as
+  /// parseFact reads it; the error is placed as fact() places it.
+  void checkOneFact(const ConfigNode& node, const ConfigNode::ScalarItem& item) {
+    try {
+      FactParser parser(item.text, file_, 0);
+      parser.setComments(false);
+      Fact parts;
+      parser.readFactParts(symbols_, parts);
+      parser.skipSpace();
+      if (!parser.atEnd())
+        parser.fail(std::string("unexpected '") + parser.peek() + "' after the fact");
+    } catch (const InputError& e) {
+      const int column = item.column + (item.quoted ? 1 : 0) + e.column() - 1;
+      throw InputError(node.file(), item.line, column, node.name() + ": " + e.message(),
+                       node.path());
+    }
+  }
+
+  /// A block of facts in the original format; returns their number. An error names the file
+  /// line and column of the bad fact: a `|` block's line k is the k-th line after its '|'.
+  std::size_t checkFactText(const ConfigNode& node, const std::string& text) {
+    std::size_t count = 0;
+    try {
+      FactParser parser(text, file_);
+      Fact parts;
+      for (parser.skipSpace(); !parser.atEnd(); parser.skipSpace(), ++count) {
+        parts = Fact();
+        parser.readFactParts(symbols_, parts);
+      }
+    } catch (const InputError& e) {
+      const int line = node.line() + e.line();
+      throw InputError(node.file(), line, blockIndent(line, text, e.line()) + e.column(),
+                       node.name() + ": " + e.message(), node.path());
+    }
+    return count;
+  }
+
+  /// How far the file's line `fileLine` is indented beyond the block's line `textLine`
+  /// (yaml-cpp gives the block's place, not its indentation).
+  int blockIndent(int fileLine, const std::string& text, int textLine) const {
+    std::size_t start = 0;
+    for (int i = 1; i < textLine; ++i) {
+      start = text.find('\n', start);
+      if (start == std::string::npos) return 0;
+      ++start;
+    }
+    const std::size_t stop = text.find('\n', start);
+    const std::size_t length = (stop == std::string::npos ? text.size() : stop) - start;
+    std::ifstream in(file_, std::ios::binary);
+    std::string raw;
+    for (int i = 0; i < fileLine && std::getline(in, raw);) ++i;
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    return raw.size() >= length ? static_cast<int>(raw.size() - length) : 0;
+  }
+
   std::vector<Fact> readFacts(const ConfigNode& node) {
     if (node.isScalar()) return {fact(node)};
     std::vector<Fact> out;
@@ -162,6 +241,7 @@ class ScenarioReader {
   }
 
   std::string file_;
+  std::vector<std::string_view> symbols_;  // reused while facts are checked
 };
 
 }  // namespace

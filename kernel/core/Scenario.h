@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/RealtimeSettings.h"
+#include "core/ScenarioFacts.h"
 #include "relational/Fact.h"
 #include "relational/RuleSet.h"
 #include "share/ShareSettings.h"
@@ -60,7 +61,7 @@ struct Scenario {
   KernelSettings kernel;
   std::vector<std::string> pluginPaths;  ///< resolved
   std::vector<std::string> isolate;      ///< plugins.isolate: types that run in worker processes
-  std::vector<Fact> facts;
+  ScenarioFacts facts;  ///< `facts:`, as text until the kernel interns it
   RuleSet rules;
   std::vector<ScriptedEvent> events;
   std::optional<Fact> goal;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <deque>
 #include <filesystem>
+#include <unordered_map>
 
 #include "core/PluginLibrary.h"
 #include "relational/FactPattern.h"
@@ -26,10 +27,9 @@ std::vector<FactPattern> readers(const Scenario& s) {
   return out;
 }
 
-/// The facts the scenario adds, a rule's effects with the rule's variables.
+/// The facts the scenario adds besides its `facts:`, a rule's effects with the rule's variables.
 std::vector<FactPattern> writtenFacts(const Scenario& s) {
   std::vector<FactPattern> out;
-  for (const Fact& f : s.facts) out.emplace_back(f);
   for (const Fact& f : s.rules.facts()) out.emplace_back(f);
   for (const Rule& rule : s.rules)
     for (const Fact& e : rule.effects)
@@ -39,30 +39,45 @@ std::vector<FactPattern> writtenFacts(const Scenario& s) {
   return out;
 }
 
+/// A fact of `predicate` is worth a warning if no reader matches it: it is no loaded type, and
+/// it looks like one (capitalised) or is close to one.
+bool mayWarn(const std::string& predicate, const std::vector<std::string>& types) {
+  if (std::find(types.begin(), types.end(), predicate) != types.end()) return false;
+  const bool capitalised = std::isupper(static_cast<unsigned char>(predicate.front())) != 0;
+  return capitalised || !closestName(predicate, types).empty();
+}
+
 }  // namespace
 
 std::vector<std::string> unreadActivityLikeFacts(const Scenario& scenario,
                                                  const std::vector<std::string>& types) {
   const std::vector<FactPattern> read = readers(scenario);
   std::vector<std::string> warnings, warned;
-  for (const FactPattern& w : writtenFacts(scenario)) {
-    if (!w.predicate()) continue;
+  auto consider = [&](const FactPattern& w) {
+    if (!w.predicate()) return;
     const std::string& predicate = *w.predicate();
-    if (std::find(types.begin(), types.end(), predicate) != types.end()) continue;
-    const std::string guess = closestName(predicate, types);
-    const bool capitalised = std::isupper(static_cast<unsigned char>(predicate.front())) != 0;
-    if (guess.empty() && !capitalised) continue;
+    if (!mayWarn(predicate, types)) return;
     // Whether some reader can match the fact for some binding of the rules' variables.
     if (std::any_of(read.begin(), read.end(), [&](const FactPattern& r) { return r.canUnify(w); }))
-      continue;
+      return;
     const std::string text = w.fact().tupleString();
-    if (std::find(warned.begin(), warned.end(), text) != warned.end()) continue;
+    if (std::find(warned.begin(), warned.end(), text) != warned.end()) return;
     warned.push_back(text);
+    const std::string guess = closestName(predicate, types);
     warnings.push_back(scenario.file + ": " + text + " starts no activity: no activity type '" +
                        predicate + "' is loaded" +
                        (guess.empty() ? "" : " (did you mean " + guess + "?)") +
                        ", and no rule, goal, fail pattern or event reads it");
+  };
+  // `facts:` may hold 10^6 facts of a few predicates: the cheap test once per predicate, and a
+  // pattern only for a fact that passes it.
+  std::unordered_map<std::string, bool> candidates;
+  for (const Fact& f : scenario.facts) {
+    auto [it, fresh] = candidates.try_emplace(f.symbols.front());
+    if (fresh) it->second = mayWarn(f.symbols.front(), types);
+    if (it->second) consider(FactPattern(f));
   }
+  for (const FactPattern& w : writtenFacts(scenario)) consider(w);
   return warnings;
 }
 

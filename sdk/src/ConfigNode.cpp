@@ -49,6 +49,7 @@ class TreeBuilder : public YAML::EventHandler {
   }
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string& value) override {
+    if (anchor == YAML::NullAnchor && packed(mark, tag, value)) return;
     Open node{make(mark, Kind::Scalar), anchor, 1, 1};
     node.data->scalar = value;
     node.data->quoted = tag == "!";  // yaml-cpp tags a quoted scalar "!"
@@ -104,6 +105,35 @@ class TreeBuilder : public YAML::EventHandler {
     throw InputError(file_, mark.line >= 0 ? mark.line + 1 : 0,
                      mark.column >= 0 ? mark.column + 1 : 0, what);
   }
+  /// Appends a scalar to the packed list being built, if one is (see Data::packed).
+  bool packed(const YAML::Mark& mark, const std::string& tag, const std::string& value) {
+    if (open_.empty()) return false;
+    Open& parent = open_.back();
+    Data& list = *parent.data;
+    if (list.kind != Kind::List || !list.items.empty()) return false;
+    list.scalar += value;
+    list.packed.push_back({list.scalar.size(), mark.line >= 0 ? mark.line + 1 : 0,
+                           mark.column >= 0 ? mark.column + 1 : 0, tag == "!"});
+    parent.nodes += 1;
+    parent.height = std::max<std::size_t>(parent.height, 2);
+    return true;
+  }
+  /// A packed list that gets an item other than a plain scalar holds nodes from then on.
+  static void unpack(Data& list) {
+    std::size_t start = 0;
+    for (const Data::PackedScalar& item : list.packed) {
+      auto data = std::make_shared<Data>();
+      data->kind = Kind::Scalar;
+      data->scalar = list.scalar.substr(start, item.end - start);
+      data->quoted = item.quoted;
+      data->line = item.line;
+      data->column = item.column;
+      list.items.push_back(std::move(data));
+      start = item.end;
+    }
+    list.packed = {};
+    list.scalar = {};
+  }
   void close() {
     Open node = std::move(open_.back());
     open_.pop_back();
@@ -122,6 +152,7 @@ class TreeBuilder : public YAML::EventHandler {
       return;
     }
     Open& parent = open_.back();
+    if (!parent.data->packed.empty()) unpack(*parent.data);
     parent.data->items.push_back(done.data);
     parent.nodes += done.nodes;
     parent.height = std::max(parent.height, done.height + 1);
@@ -212,8 +243,25 @@ bool ConfigNode::quoted() const {
   return isScalar() && data_->quoted;
 }
 
+std::size_t ConfigNode::listSize() const {
+  return data_->packed.empty() ? data_->items.size() : data_->packed.size();
+}
+
+std::shared_ptr<const Data> ConfigNode::itemData(std::size_t index) const {
+  if (data_->packed.empty()) return data_->items[index];
+  const Data::PackedScalar& item = data_->packed[index];
+  const std::size_t start = index == 0 ? 0 : data_->packed[index - 1].end;
+  auto data = std::make_shared<Data>();
+  data->kind = Kind::Scalar;
+  data->scalar = data_->scalar.substr(start, item.end - start);
+  data->quoted = item.quoted;
+  data->line = item.line;
+  data->column = item.column;
+  return data;
+}
+
 std::size_t ConfigNode::size() const {
-  if (isList()) return data_->items.size();
+  if (isList()) return listSize();
   if (isMap()) return data_->items.size() / 2;
   return 0;
 }
@@ -240,13 +288,30 @@ ConfigNode ConfigNode::operator[](const std::string& key) const {
 
 ConfigNode ConfigNode::operator[](std::size_t index) const {
   const std::string path = path_ + "[" + std::to_string(index) + "]";
-  return child(isList() && index < data_->items.size() ? data_->items[index] : nullptr, path);
+  return child(isList() && index < listSize() ? itemData(index) : nullptr, path);
+}
+
+void ConfigNode::forEachScalarItem(
+    const std::function<void(std::size_t, const ScalarItem&)>& visit) const {
+  expectList();
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < data_->packed.size(); ++i) {
+    const Data::PackedScalar& item = data_->packed[i];
+    visit(i, {std::string_view(data_->scalar).substr(start, item.end - start), item.line,
+              item.column, item.quoted});
+    start = item.end;
+  }
+  for (std::size_t i = 0; i < data_->items.size(); ++i) {
+    const Data& item = *data_->items[i];
+    if (item.kind != Kind::Scalar) (*this)[i].mustBe("a string");
+    visit(i, {item.scalar, item.line, item.column, item.quoted});
+  }
 }
 
 std::vector<ConfigNode> ConfigNode::items() const {
   expectList();
   std::vector<ConfigNode> out;
-  for (std::size_t i = 0; i < data_->items.size(); ++i) out.push_back((*this)[i]);
+  for (std::size_t i = 0; i < listSize(); ++i) out.push_back((*this)[i]);
   return out;
 }
 
@@ -395,7 +460,7 @@ std::string ConfigNode::describe() const {
     case Kind::Scalar:
       return "'" + data_->scalar + "'";
     case Kind::List:
-      return data_->items.empty() ? "an empty list" : "a list of " + std::to_string(size());
+      return size() == 0 ? "an empty list" : "a list of " + std::to_string(size());
     case Kind::Map:
       return data_->items.empty() ? "an empty map" : "a map";
   }

@@ -25,6 +25,7 @@ add_executable(kernel_tests
   ScriptedEventsTests.cpp
   PluginLoaderTests.cpp
   ScenarioTests.cpp
+  ScenarioFactsTests.cpp
   CommandTests.cpp
   FirstUseTests.cpp
   HotReloadTests.cpp

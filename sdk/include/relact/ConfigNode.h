@@ -10,9 +10,11 @@
 // The YAML itself is read by yaml-cpp inside the SDK library; this header needs only the
 // standard library.
 #include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -60,6 +62,17 @@ class ConfigNode {
   bool has(const std::string& key) const { return (*this)[key].exists(); }
   /// The items of a list (fails when this is not one).
   std::vector<ConfigNode> items() const;
+  /// A list item that is a scalar, as forEachScalarItem shows it.
+  struct ScalarItem {
+    std::string_view text;  ///< valid during the call
+    int line = 0, column = 0;
+    bool quoted = false;
+  };
+  /// Calls `visit(index, item)` for each item of this list in order without building a node
+  /// for it: a list of 10^6 facts costs its text, not a node each. Fails when this is not a
+  /// list, and at an item that is not a scalar as string() would.
+  void forEachScalarItem(
+      const std::function<void(std::size_t index, const ScalarItem& item)>& visit) const;
   /// The entries of a map in file order, each key a plain name (fails otherwise).
   std::vector<std::pair<std::string, ConfigNode>> entries() const;
 
@@ -102,12 +115,24 @@ class ConfigNode {
     bool quoted = false;
     int line = 0, column = 0;
     std::vector<std::shared_ptr<const Data>> items;  ///< list items, or map keys and values
+    /// A list whose items are all scalars (no anchors) is packed instead of `items`: their
+    /// texts one after another in `scalar`, each item's end and place here. A node per item
+    /// (a shared_ptr, a std::string, a vector) would be ~200 bytes for a 20-byte fact.
+    struct PackedScalar {
+      std::size_t end;
+      int line, column;
+      bool quoted;
+    };
+    std::vector<PackedScalar> packed;
   };
 
  private:
   ConfigNode(std::shared_ptr<const std::string> file, std::shared_ptr<const std::string> label,
              std::shared_ptr<const Data> data, std::string path, int line, int column);
   ConfigNode child(std::shared_ptr<const Data> data, std::string path) const;
+  /// Item `index` of a list, a node made on demand when the list is packed.
+  std::shared_ptr<const Data> itemData(std::size_t index) const;
+  std::size_t listSize() const;
   int integerIn(int min, int max, const std::string& expected) const;
   template <class YamlNode>
   static std::shared_ptr<const Data> convert(const YamlNode& node, const std::string& file,
