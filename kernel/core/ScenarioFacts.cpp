@@ -9,6 +9,33 @@ namespace relact::internal {
 namespace {
 /// The name the facts go by if the state refuses one (they parsed when the scenario was read).
 const std::string kSource = "the scenario's facts";
+/// Facts applied at a time: applyFactText keeps the ids of all it reads (24 bytes a fact).
+constexpr std::size_t kChunk = 1 << 16;
+
+/// applyFactText of a large text in chunks, the index sized once for all of its symbols.
+void applyInChunks(RelationalState& state, std::string_view text) {
+  if (text.size() < kChunk * 8) {  // small: the id list costs little
+    applyFactText(state, text, kSource);
+    return;
+  }
+  const std::size_t symbolsBefore = state.symbols().size();
+  std::vector<std::size_t> starts;
+  {
+    FactParser parser(text, std::string());
+    std::vector<std::string_view> symbols;
+    std::size_t count = 0;
+    for (parser.skipSpace(); !parser.atEnd(); parser.skipSpace(), ++count) {
+      if (count % kChunk == 0) starts.push_back(parser.position());
+      Fact extras;
+      parser.readFactParts(symbols, extras);
+      for (std::string_view symbol : symbols) state.intern(symbol);
+    }
+  }
+  state.reserveBuckets(state.symbols().size() - symbolsBefore);
+  starts.push_back(text.size());
+  for (std::size_t i = 0; i + 1 < starts.size(); ++i)
+    applyFactText(state, text.substr(starts[i], starts[i + 1] - starts[i]), kSource);
+}
 }  // namespace
 
 ScenarioFacts::ScenarioFacts(const std::vector<Fact>& facts) {
@@ -38,7 +65,7 @@ void ScenarioFacts::applyTo(RelationalState& state) const {
   for (const Segment& segment : segments_) {
     const std::string_view text = std::string_view(text_).substr(start, segment.end - start);
     if (segment.comments) {
-      applyFactText(state, text, kSource);
+      applyInChunks(state, text);
     } else {
       FactParser parser(text, kSource);
       parser.setComments(false);
