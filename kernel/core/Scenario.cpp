@@ -146,7 +146,7 @@ class ScenarioReader {
   /// parseFact reads it; the error is placed as fact() places it.
   void checkOneFact(const ConfigNode& node, const ConfigNode::ScalarItem& item) {
     try {
-      FactParser parser(item.text, file_, 0);
+      FactParser parser(item.text, std::string(), 0);  // the error gets the file below
       parser.setComments(false);
       Fact parts;
       parser.readFactParts(symbols_, parts);

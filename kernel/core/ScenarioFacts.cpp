@@ -11,10 +11,13 @@ namespace {
 const std::string kSource = "the scenario's facts";
 /// Facts applied at a time: applyFactText keeps the ids of all it reads (24 bytes a fact).
 constexpr std::size_t kChunk = 1 << 16;
+/// A text this long (some 4 x 10^5 facts) goes in by chunks: its symbols are interned twice,
+/// but at 10^6 facts 24 MB of ids less sit next to the state while it grows.
+constexpr std::size_t kChunkedText = std::size_t(8) << 20;
 
 /// applyFactText of a large text in chunks, the index sized once for all of its symbols.
 void applyInChunks(RelationalState& state, std::string_view text) {
-  if (text.size() < kChunk * 8) {  // small: the id list costs little
+  if (text.size() < kChunkedText) {  // the id list costs less than the second interning
     applyFactText(state, text, kSource);
     return;
   }

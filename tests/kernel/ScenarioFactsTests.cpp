@@ -140,6 +140,27 @@ TEST_SUITE("scenario.facts") {
     CHECK(second.message().find("expected '(' to start a fact, found ']'") != std::string::npos);
   }
 
+  TEST_CASE("a fact text of several MB goes in by chunks and gives the state it says") {
+    // Over the size at which applyTo interns first and then adds 65536 facts at a time.
+    std::string text = "# a long chain\n";
+    const int n = 400000;
+    for (int i = 0; i < n; ++i) {
+      text += "(next n" + std::to_string(i) + " n" + std::to_string(i + 1) + ")";
+      text += i % 3 == 0 ? "\n" : " ";
+    }
+    text += "(at n0){ t=1 } (next n0 n1)! (next n0 n1)=2\n";
+    REQUIRE(text.size() > (std::size_t(8) << 20));
+    ScenarioFacts facts;
+    facts.appendText(text, n + 3, true);
+    RelationalState state;
+    facts.applyTo(state);
+    CHECK(state.size() == std::size_t(n + 1));
+    CHECK(state.contains({"next", "n399999", "n400000"}));
+    CHECK(state.contains({"next", "n65536", "n65537"}));
+    CHECK(state.contains({"at", "n0"}));
+    CHECK(state.contains({"next", "n0", "n1"}));  // removed, then added again with a value
+  }
+
   TEST_CASE("facts built in code round-trip through their text") {
     Fact value = parseFact("(go a b)=2.5");
     Fact params = parseFact("(Control pos endeff){ tol=0.01 PD=[1, 1, 1, 10] name=\"a # b\" }");
