@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "core/ShareSection.h"
 #include "relational/FactParser.h"
@@ -126,7 +127,7 @@ class ScenarioReader {
     if (node.isScalar()) {
       const std::string text = node.string();
       if (text.find('\n') == std::string::npos) {
-        checkOneFact(node, {text, node.line(), node.column(), node.quoted()});
+        checkOneFact({text, node.line(), node.column(), node.quoted()}, [&] { return node; });
         facts.appendText(text, 1, text.find('#') == std::string::npos);
       } else {
         facts.appendText(text, checkFactText(node, text), true);
@@ -134,7 +135,7 @@ class ScenarioReader {
       return facts;
     }
     node.forEachScalarItem([&](std::size_t index, const ConfigNode::ScalarItem& item) {
-      checkOneFact(node[index], item);
+      checkOneFact(item, [&] { return node[index]; });
       // '#' starts a comment in a fact text but not in one fact: such an item keeps parseFact's
       // reading.
       facts.appendText(item.text, 1, item.text.find('#') == std::string_view::npos);
@@ -142,9 +143,10 @@ class ScenarioReader {
     return facts;
   }
 
-  /// `item`, the scalar of `node` (a node made only for an error), must be one fact, as
-  /// parseFact reads it; the error is placed as fact() places it.
-  void checkOneFact(const ConfigNode& node, const ConfigNode::ScalarItem& item) {
+  /// `item` must be one fact, as parseFact reads it; the error is placed as fact() places it,
+  /// named after `itsNode()` (a node made only for the error).
+  void checkOneFact(const ConfigNode::ScalarItem& item,
+                    const std::function<ConfigNode()>& itsNode) {
     try {
       FactParser parser(item.text, std::string(), 0);  // the error gets the file below
       parser.setComments(false);
@@ -154,6 +156,7 @@ class ScenarioReader {
       if (!parser.atEnd())
         parser.fail(std::string("unexpected '") + parser.peek() + "' after the fact");
     } catch (const InputError& e) {
+      const ConfigNode node = itsNode();
       const int column = item.column + (item.quoted ? 1 : 0) + e.column() - 1;
       throw InputError(node.file(), item.line, column, node.name() + ": " + e.message(),
                        node.path());
