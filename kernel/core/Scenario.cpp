@@ -126,7 +126,7 @@ class ScenarioReader {
     ScenarioFacts facts;
     if (node.isScalar()) {
       const std::string text = node.string();
-      if (text.find('\n') == std::string::npos) {
+      if (text.find('\n') == std::string::npos && !startsLiteralBlock(node)) {
         checkOneFact({text, node.line(), node.column(), node.quoted()}, [&] { return node; });
         facts.appendText(text, 1, text.find('#') == std::string::npos);
       } else {
@@ -182,6 +182,22 @@ class ScenarioReader {
     return count;
   }
 
+  /// Whether the scalar is a `|` block (`|-` keeps a one-line block free of line breaks).
+  bool startsLiteralBlock(const ConfigNode& node) const {
+    const std::string raw = fileLine(node.line());
+    return node.column() >= 1 && raw.size() >= std::size_t(node.column()) &&
+           raw[node.column() - 1] == '|';
+  }
+
+  /// Line `number` of the scenario file, without its line break.
+  std::string fileLine(int number) const {
+    std::ifstream in(file_, std::ios::binary);
+    std::string raw;
+    for (int i = 0; i < number && std::getline(in, raw);) ++i;
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    return raw;
+  }
+
   /// How far the file's line `fileLine` is indented beyond the block's line `textLine`
   /// (yaml-cpp gives the block's place, not its indentation).
   int blockIndent(int fileLine, const std::string& text, int textLine) const {
@@ -193,10 +209,7 @@ class ScenarioReader {
     }
     const std::size_t stop = text.find('\n', start);
     const std::size_t length = (stop == std::string::npos ? text.size() : stop) - start;
-    std::ifstream in(file_, std::ios::binary);
-    std::string raw;
-    for (int i = 0; i < fileLine && std::getline(in, raw);) ++i;
-    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    const std::string raw = this->fileLine(fileLine);
     return raw.size() >= length ? static_cast<int>(raw.size() - length) : 0;
   }
 

@@ -103,11 +103,13 @@ TEST_SUITE("scenario.facts") {
     CHECK(fromList.size() == 1000);
   }
 
-  TEST_CASE("one fact as a plain scalar still reads as before") {
+  TEST_CASE("one fact as a plain scalar still reads as before; a one-line block may hold more") {
     ScenarioFile file("facts: \"(Timer)\"\n");
     const Scenario s = loadScenario(file.path);
     REQUIRE(s.facts.size() == 1);
     CHECK(s.facts[0].symbols == std::vector<std::string>{"Timer"});
+    ScenarioFile block("facts: |-\n  (a) (b)\n");
+    CHECK(loadScenario(block.path).facts.size() == 2);
   }
 
   TEST_CASE("a bad fact in a list names its file, line and column") {
@@ -134,6 +136,11 @@ TEST_SUITE("scenario.facts") {
     CHECK(e.line() == 6);
     CHECK(e.column() == 14);  // the end of `    (conv KOMO`, where ')' is missing
     CHECK(e.message() == "facts: fact \"(conv KOMO\": expected ')'");
+    // `|-` drops the last line break: a one-line block is still a block.
+    const InputError oneLine = errorOf("facts: |-\n  (a) (b (c)\n");
+    CHECK(oneLine.line() == 2);
+    CHECK(oneLine.column() == 10);  // the "(" of (c) in `  (a) (b (c)`
+    CHECK(oneLine.message().find("found '('") != std::string::npos);
     const InputError second = errorOf("facts: |\n  (a) (b) (c d) ]\n");
     CHECK(second.line() == 2);
     CHECK(second.column() == 17);
