@@ -1,6 +1,8 @@
 #include "core/Scenario.h"
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 #include "core/ShareSection.h"
 #include "relational/FactParser.h"
@@ -27,7 +29,7 @@ class ScenarioReader {
     if (root.has("world") && !root["world"].isNull()) s.world = parseWorldSpec(root["world"]);
     if (root.has("kernel")) s.kernel = readKernel(root["kernel"]);
     if (root.has("plugins")) readPlugins(root["plugins"], s);
-    if (root.has("facts")) s.facts = readFacts(root["facts"]);
+    if (root.has("facts")) s.facts = readFactList(root["facts"]);
     if (root.has("rules_files"))
       for (const std::string& f : root["rules_files"].strings())
         s.rules.append(loadRuleFile(resolve(s.dir, f)));
@@ -119,6 +121,99 @@ class ScenarioReader {
     }
   }
 
+  /// `facts:` as ScenarioFacts: a list of scalars, one fact each (read without a node or a Fact
+  /// per item), or one scalar, a fact or (with line breaks, a `|` block) a fact text.
+  ScenarioFacts readFactList(const ConfigNode& node) {
+    ScenarioFacts facts;
+    if (node.isScalar()) {
+      const std::string text = node.string();
+      if (text.find('\n') == std::string::npos && !startsLiteralBlock(node)) {
+        checkOneFact({text, node.line(), node.column(), node.quoted()}, [&] { return node; });
+        facts.appendText(text, 1, text.find('#') == std::string::npos);
+      } else {
+        facts.appendText(text, checkFactText(node, text), true);
+      }
+      return facts;
+    }
+    node.forEachScalarItem([&](std::size_t index, const ConfigNode::ScalarItem& item) {
+      checkOneFact(item, [&] { return node[index]; });
+      // '#' starts a comment in a fact text but not in one fact: such an item keeps parseFact's
+      // reading.
+      facts.appendText(item.text, 1, item.text.find('#') == std::string_view::npos);
+    });
+    return facts;
+  }
+
+  /// `item` must be one fact, as parseFact reads it; the error is placed as fact() places it,
+  /// named after `itsNode()` (a node made only for the error).
+  void checkOneFact(const ConfigNode::ScalarItem& item,
+                    const std::function<ConfigNode()>& itsNode) {
+    try {
+      FactParser parser(item.text, std::string(), 0);  // the error gets the file below
+      parser.setComments(false);
+      Fact parts;
+      parser.readFactParts(symbols_, parts);
+      parser.skipSpace();
+      if (!parser.atEnd())
+        parser.fail(std::string("unexpected '") + parser.peek() + "' after the fact");
+    } catch (const InputError& e) {
+      const ConfigNode node = itsNode();
+      const int column = item.column + (item.quoted ? 1 : 0) + e.column() - 1;
+      throw InputError(node.file(), item.line, column, node.name() + ": " + e.message(),
+                       node.path());
+    }
+  }
+
+  /// A block of facts in the original format; returns their number. An error names the file
+  /// line and column of the bad fact: a `|` block's line k is the k-th line after its '|'.
+  std::size_t checkFactText(const ConfigNode& node, const std::string& text) {
+    std::size_t count = 0;
+    try {
+      FactParser parser(text, file_);
+      Fact parts;
+      for (parser.skipSpace(); !parser.atEnd(); parser.skipSpace(), ++count) {
+        parts = Fact();
+        parser.readFactParts(symbols_, parts);
+      }
+    } catch (const InputError& e) {
+      const int line = node.line() + e.line();
+      throw InputError(node.file(), line, blockIndent(line, text, e.line()) + e.column(),
+                       node.name() + ": " + e.message(), node.path());
+    }
+    return count;
+  }
+
+  /// Whether the scalar is a `|` block (`|-` keeps a one-line block free of line breaks).
+  bool startsLiteralBlock(const ConfigNode& node) const {
+    const std::string raw = fileLine(node.line());
+    return node.column() >= 1 && raw.size() >= std::size_t(node.column()) &&
+           raw[node.column() - 1] == '|';
+  }
+
+  /// Line `number` of the scenario file, without its line break.
+  std::string fileLine(int number) const {
+    std::ifstream in(file_, std::ios::binary);
+    std::string raw;
+    for (int i = 0; i < number && std::getline(in, raw);) ++i;
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    return raw;
+  }
+
+  /// How far the file's line `fileLine` is indented beyond the block's line `textLine`
+  /// (yaml-cpp gives the block's place, not its indentation).
+  int blockIndent(int fileLine, const std::string& text, int textLine) const {
+    std::size_t start = 0;
+    for (int i = 1; i < textLine; ++i) {
+      start = text.find('\n', start);
+      if (start == std::string::npos) return 0;
+      ++start;
+    }
+    const std::size_t stop = text.find('\n', start);
+    const std::size_t length = (stop == std::string::npos ? text.size() : stop) - start;
+    const std::string raw = this->fileLine(fileLine);
+    return raw.size() >= length ? static_cast<int>(raw.size() - length) : 0;
+  }
+
   std::vector<Fact> readFacts(const ConfigNode& node) {
     if (node.isScalar()) return {fact(node)};
     std::vector<Fact> out;
@@ -163,6 +258,7 @@ class ScenarioReader {
   }
 
   std::string file_;
+  std::vector<std::string_view> symbols_;  // reused while facts are checked
 };
 
 }  // namespace
