@@ -4,9 +4,11 @@
 // same scene; the specs are configs/komo/reach_objA.yaml with T = 25, 50, 100, 200. IPOPT solves
 // the identical problem when built with it; KOMO and IPOPT runs alternate, the same number of
 // each, and every figure is a true median.
-//   bench_komo [runs] [reference] [komo]   prints Markdown tables; `runs` of each solver
-//                                   (default 7); `reference`: the reference scene only; `komo`:
-//                                   KOMO alone (no IPOPT column), for profiling the solver
+//   bench_komo [runs] [reference] [komo] [T=N] [log]   prints Markdown tables; `runs` of each
+//                                   solver (default 7); `reference`: the reference scene only;
+//                                   `komo`: KOMO alone (no IPOPT column), for profiling the solver;
+//                                   `T=N`: that T only; `log`: KOMO's iterations of the last run;
+//                                   `max_step=X`: solver.max_step X (rad) instead of the specs'
 #include <relact/testing/Harness.h>
 #include <time.h>
 #include <yaml-cpp/yaml.h>
@@ -128,7 +130,22 @@ void printHeader(bool withIpopt) {
   std::printf("|\n");
 }
 
-void benchmark(const Scene& scene, int runs, bool withIpopt) {
+struct BenchOptions {
+  int runs = 7;
+  bool withIpopt = false;
+  std::vector<int> steps{25, 50, 100, 200};
+  bool log = false;
+  double maxStep = 0;  ///< solver.max_step instead of the specs' (when > 0)
+};
+
+void printIteration(const IterationLog& l) {
+  std::printf("  iteration %2d outer %d cost %.5f violation %.1e damping %.1e step %.4f (%d trials)\n",
+              l.iteration, l.outer, l.cost, l.maxViolation, l.damping, l.stepLength, l.evaluations);
+}
+
+void benchmark(const Scene& scene, const BenchOptions& o) {
+  const int runs = o.runs;
+  const bool withIpopt = o.withIpopt;
   testing::HarnessOptions options;
   options.baseDir = scene.baseDir;
   testing::Harness h("kernel: { rate_hz: 100 }\n" + scene.yaml, {}, options);
@@ -140,9 +157,10 @@ void benchmark(const Scene& scene, int runs, bool withIpopt) {
   std::printf("\n### %s: %d joints, %zu collision bodies\n\n", scene.name.c_str(), model.dof(),
               model.collisionBodies().size());
   printHeader(withIpopt);
-  for (int T : {25, 50, 100, 200}) {
+  for (int T : o.steps) {
     Specs specs = loadSpecs(std::string(RELACT_CONFIGS_DIR) + "/komo/reach_objA.yaml");
     specs.T = T;
+    if (o.maxStep > 0) specs.solver.maxStep = o.maxStep;
     const Problem problem(specs, model, start.q, objects, start.basePose);
     std::vector<double> komoCpu, komoWall, ipoptCpu, ipoptWall;
     Result r;
@@ -151,7 +169,9 @@ void benchmark(const Scene& scene, int runs, bool withIpopt) {
 #endif
     for (int i = 0; i < runs; ++i) {  // alternating, so both see the same load
       double c = cpuSeconds(), w = wallSeconds();
-      r = solve(problem, specs.solver);
+      const bool last = o.log && i == runs - 1;
+      if (last) std::printf("\nT = %d, the last run's iterations:\n", T);
+      r = solve(problem, specs.solver, last ? IterationCallback(printIteration) : IterationCallback());
       komoCpu.push_back(1e3 * (cpuSeconds() - c));
       komoWall.push_back(1e3 * (wallSeconds() - w));
 #ifdef KOMO_BENCH_IPOPT
@@ -184,25 +204,30 @@ void benchmark(const Scene& scene, int runs, bool withIpopt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
-  bool referenceOnly = false, withIpopt = false;
+  BenchOptions o;
+  o.runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
+  bool referenceOnly = false;
 #ifdef KOMO_BENCH_IPOPT
-  withIpopt = true;
+  o.withIpopt = true;
 #endif
   for (int i = 2; i < argc; ++i) {
-    if (std::string(argv[i]) == "reference") referenceOnly = true;
-    if (std::string(argv[i]) == "komo") withIpopt = false;
+    const std::string a = argv[i];
+    if (a == "reference") referenceOnly = true;
+    if (a == "komo") o.withIpopt = false;
+    if (a == "log") o.log = true;
+    if (a.rfind("T=", 0) == 0) o.steps = {std::max(1, std::atoi(a.c_str() + 2))};
+    if (a.rfind("max_step=", 0) == 0) o.maxStep = std::atof(a.c_str() + 9);
   }
   std::printf("load average at the start: %s; %d runs of each solver, medians\n",
-              loadAverage().c_str(), runs);
+              loadAverage().c_str(), o.runs);
   benchmark(sceneOf("reference experiment (configs/experiment/normal.yaml, URDF arm7)",
                     std::string(RELACT_CONFIGS_DIR) + "/experiment/normal.yaml"),
-            runs, withIpopt);
+            o);
   const std::string iiwa = std::string(RELACT_THIRD_PARTY_ROBOTS) + "/kuka_iiwa_meshes/model.urdf";
   if (referenceOnly)
     std::printf("\nmeshed iiwa not run (reference only)\n");
   else if (fs::exists(iiwa))
-    benchmark(meshedIiwa(iiwa), runs, withIpopt);
+    benchmark(meshedIiwa(iiwa), o);
   else
     std::printf("\nmeshed iiwa skipped: %s is absent (set RELACT_THIRD_PARTY_ROBOTS)\n",
                 iiwa.c_str());

@@ -74,7 +74,9 @@ class AugmentedLagrangian {
       damping =
           accepted ? std::max(damping * (alpha_ == 1.0 ? 0.2 : 1.0), minDamping()) : damping * 4;
       if (accepted) ++inner;
-      if (log) log({r.iterations, outer, current_.cost, current_.maxViolation, used, accepted});
+      if (log)
+        log({r.iterations, outer, current_.cost, current_.maxViolation, used, accepted,
+             accepted ? alpha_ : 0.0, trials_});
       const double decrease = before - current_.merit;
       const bool small = (accepted && alpha_ * stepNorm_ < o_.stepTolerance) ||
                          (accepted && decrease < 1e-4 * std::abs(current_.merit));
@@ -114,7 +116,11 @@ class AugmentedLagrangian {
   /// Backtracking (Armijo) along the step; on success the trial becomes the current iterate.
   bool lineSearch() {
     const double slope = current_.gradient.dot(step_);  // half the directional derivative
-    for (alpha_ = 1.0; alpha_ >= 1.0 / 256; alpha_ *= 0.25) {
+    trials_ = 0;
+    // Halving, not quartering: a rejected full step mostly overshot a constraint that became
+    // active, and half of it keeps more of the progress (fewer iterations on every scene).
+    for (alpha_ = 1.0; alpha_ >= 1.0 / 256; alpha_ *= 0.5) {
+      ++trials_;
       trialX_ = x_ + alpha_ * step_;
       eval_.evaluate(trialX_, m_, true, trial_);
       if (!std::isfinite(trial_.merit) || !trialX_.allFinite()) {
@@ -156,6 +162,7 @@ class AugmentedLagrangian {
   BandedMatrix factor_;
   Eigen::VectorXd x_, trialX_, step_;
   double alpha_ = 1.0, stepNorm_ = 0.0;
+  int trials_ = 0;  ///< evaluations of the last line search
   bool nan_ = false;
 };
 

@@ -14,6 +14,8 @@ struct IterationLog {
   double maxViolation = 0;  ///< largest constraint violation of the current iterate
   double damping = 0;       ///< Levenberg damping used for this step
   bool accepted = false;    ///< whether the step lowered the merit
+  double stepLength = 0;    ///< the fraction of the Gauss-Newton step the line search took
+  int evaluations = 0;      ///< evaluations of the objective this iteration took
 };
 
 /// InfeasibleStart: the start configuration is in collision; nothing was iterated.

@@ -54,7 +54,10 @@ struct SolverOptions {
   int maxIterations = 200;            ///< Gauss-Newton steps in total
   double constraintTolerance = 1e-3;  ///< largest acceptable violation (m or rad)
   double penalty = 1e2;               ///< initial augmented Lagrangian penalty mu
-  double maxStep = 0.5;               ///< largest joint change per step (rad), a trust region
+  /// Largest joint change per step (rad), a trust region. 0.25 rather than 0.5: the longer
+  /// clipped steps of the first iterations overshoot into collisions the Gauss-Newton model
+  /// does not yet see, and the line search then spends iterations on fractions of a step.
+  double maxStep = 0.25;
   double stepTolerance = 1e-4;        ///< an inner loop ends when steps get this small (rad)
   int innerSteps = 30;                ///< Gauss-Newton steps per multiplier update, at most
 };
