@@ -8,7 +8,8 @@
 //                                   solver (default 7); `reference`: the reference scene only;
 //                                   `komo`: KOMO alone (no IPOPT column), for profiling the solver;
 //                                   `T=N`: that T only; `log`: KOMO's iterations of the last run;
-//                                   `max_step=X`: solver.max_step X (rad) instead of the specs'
+//                                   `max_step=X`: solver.max_step X (rad) instead of the specs';
+//                                   `perturb=SEED`: start and target moved randomly (perturb())
 #include <relact/testing/Harness.h>
 #include <time.h>
 #include <yaml-cpp/yaml.h>
@@ -19,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -135,8 +137,18 @@ struct BenchOptions {
   bool withIpopt = false;
   std::vector<int> steps{25, 50, 100, 200};
   bool log = false;
-  double maxStep = 0;  ///< solver.max_step instead of the specs' (when > 0)
+  double maxStep = 0;    ///< solver.max_step instead of the specs' (when > 0)
+  int perturbation = 0;  ///< seed of a variation of the problem (perturb), 0: none
 };
+
+/// A variation of the problem, the same for every build: the start moved by up to 0.3 rad per
+/// joint, the target by up to 10 cm across the table, 15 cm along it and 5 cm up.
+void perturb(int seed, Eigen::VectorXd& q0, Eigen::Vector3d& targetOffset) {
+  std::mt19937 random(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<double> unit(-0.5, 0.5);
+  for (Eigen::Index j = 0; j < q0.size(); ++j) q0[j] += 0.6 * unit(random);
+  targetOffset += Eigen::Vector3d(0.2 * unit(random), 0.3 * unit(random), 0.05 * (unit(random) + 0.5));
+}
 
 void printIteration(const IterationLog& l) {
   std::printf("  iteration %2d outer %d cost %.5f violation %.1e damping %.1e step %.4f (%d trials)\n",
@@ -161,7 +173,9 @@ void benchmark(const Scene& scene, const BenchOptions& o) {
     Specs specs = loadSpecs(std::string(RELACT_CONFIGS_DIR) + "/komo/reach_objA.yaml");
     specs.T = T;
     if (o.maxStep > 0) specs.solver.maxStep = o.maxStep;
-    const Problem problem(specs, model, start.q, objects, start.basePose);
+    Eigen::VectorXd q0 = start.q;
+    if (o.perturbation > 0) perturb(o.perturbation, q0, specs.reach.at(0).offset);
+    const Problem problem(specs, model, q0, objects, start.basePose);
     std::vector<double> komoCpu, komoWall, ipoptCpu, ipoptWall;
     Result r;
 #ifdef KOMO_BENCH_IPOPT
@@ -217,6 +231,7 @@ int main(int argc, char** argv) {
     if (a == "log") o.log = true;
     if (a.rfind("T=", 0) == 0) o.steps = {std::max(1, std::atoi(a.c_str() + 2))};
     if (a.rfind("max_step=", 0) == 0) o.maxStep = std::atof(a.c_str() + 9);
+    if (a.rfind("perturb=", 0) == 0) o.perturbation = std::atoi(a.c_str() + 8);
   }
   std::printf("load average at the start: %s; %d runs of each solver, medians\n",
               loadAverage().c_str(), o.runs);

@@ -9,7 +9,7 @@ void BandedMatrix::resize(int size, int bandwidth) {
   size_ = size;
   p_ = std::min(bandwidth, std::max(size - 1, 0));
   band_.setZero(size_, p_ + 1);
-  columns_.setZero(static_cast<Eigen::Index>(size_) * (p_ + 1));
+  columns_.resize(0);  // allocated by factorize(): only a factor needs it
   first_.resize(static_cast<std::size_t>(size_));
   inverseDiagonal_.resize(static_cast<std::size_t>(size_));
   for (int i = 0; i < size_; ++i) first_[static_cast<std::size_t>(i)] = std::max(0, i - p_);
@@ -46,6 +46,9 @@ Eigen::MatrixXd BandedMatrix::toDense() const {
 bool BandedMatrix::factorize() {
   // Raw pointers: the loops are short (<= p), Eigen's segment overhead would dominate.
   const int w = p_ + 1;
+  // Every entry the row updates read is written earlier in this call: no zeroing needed.
+  const Eigen::Index columnEntries = static_cast<Eigen::Index>(size_) * w;
+  if (columns_.size() != columnEntries) columns_.resize(columnEntries);
   double* band = band_.data();
   double* columns = columns_.data();
   // Each row's first nonzero column: L has A's profile, so the sums start there. KOMO's rows
@@ -85,18 +88,23 @@ bool BandedMatrix::factorize() {
 }
 
 void BandedMatrix::solveInPlace(Eigen::VectorXd& b) const {
+  // Raw pointers, as in factorize(): rows hold about 2n entries, too short for Eigen's segments.
+  const int w = p_ + 1;
+  const double* band = band_.data();
+  double* x = b.data();
   for (int i = 0; i < size_; ++i) {  // L y = b
     const int k0 = first_[i];
-    const int len = i - k0;
-    double s = b[i];
-    if (len > 0) s -= band_.row(i).segment(k0 - i + p_, len).dot(b.segment(k0, len));
-    b[i] = s * inverseDiagonal_[i];
+    const double* row = band + static_cast<std::ptrdiff_t>(i) * w + (k0 - i + p_);
+    double s = x[i];
+    for (int k = 0; k < i - k0; ++k) s -= row[k] * x[k0 + k];
+    x[i] = s * inverseDiagonal_[i];
   }
   for (int i = size_ - 1; i >= 0; --i) {  // L^T x = y, row by row as axpy updates
-    b[i] *= inverseDiagonal_[i];
+    const double xi = (x[i] *= inverseDiagonal_[i]);
     const int k0 = first_[i];
-    const int len = i - k0;
-    if (len > 0) b.segment(k0, len) -= b[i] * band_.row(i).segment(k0 - i + p_, len).transpose();
+    const double* row = band + static_cast<std::ptrdiff_t>(i) * w + (k0 - i + p_);
+    double* target = x + k0;
+    for (int k = 0; k < i - k0; ++k) target[k] -= xi * row[k];
   }
 }
 

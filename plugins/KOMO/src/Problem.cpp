@@ -115,7 +115,7 @@ Evaluator::Evaluator(const Problem& problem)
   const int n = p_.n;
   const Eigen::Index slots = static_cast<Eigen::Index>(p_.T) * p_.pairs.size();
   lastDistance_.setConstant(slots, std::nan(""));
-  lastConfiguration_.setZero(n, slots);
+  lastConfiguration_.resize(n, slots);  // read only where lastDistance_ is set
   measure_.assign(p_.pairs.size(), 1);
   reachSteps_.assign(static_cast<std::size_t>(p_.T) + 1, 0);
   for (const ReachTask& r : p_.reach)
