@@ -184,7 +184,9 @@ void benchmark(const Scene& scene, const BenchOptions& o) {
     for (int i = 0; i < runs; ++i) {  // alternating, so both see the same load
       double c = cpuSeconds(), w = wallSeconds();
       const bool last = o.log && i == runs - 1;
-      if (last) std::printf("\nT = %d, the last run's iterations:\n", T);
+      if (last)
+        std::printf("\nT = %d, %zu constrained pairs, the last run's iterations:\n", T,
+                    problem.pairs.size());
       r = solve(problem, specs.solver, last ? IterationCallback(printIteration) : IterationCallback());
       komoCpu.push_back(1e3 * (cpuSeconds() - c));
       komoWall.push_back(1e3 * (wallSeconds() - w));

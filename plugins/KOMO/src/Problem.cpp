@@ -115,7 +115,15 @@ Evaluator::Evaluator(const Problem& problem)
   const int n = p_.n;
   const Eigen::Index slots = static_cast<Eigen::Index>(p_.T) * p_.pairs.size();
   lastDistance_.setConstant(slots, std::nan(""));
-  lastConfiguration_.resize(n, slots);  // read only where lastDistance_ is set
+  reference_.setZero(n, p_.T);
+  away_.setZero(n);
+  for (const CollisionPair& pair : p_.pairs) {
+    auto known = std::find(pairBodies_.begin(), pairBodies_.end(), pair.body);
+    pairBody_.push_back(static_cast<int>(known - pairBodies_.begin()));
+    if (known == pairBodies_.end()) pairBodies_.push_back(pair.body);
+  }
+  bodyDrift_.assign(pairBodies_.size(), 0.0);
+  bodyMove_.assign(pairBodies_.size(), 0.0);
   measure_.assign(p_.pairs.size(), 1);
   reachSteps_.assign(static_cast<std::size_t>(p_.T) + 1, 0);
   for (const ReachTask& r : p_.reach)
@@ -228,9 +236,25 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
     from_ = x.segment((t - 2) * n, n);
   else
     from_ = p_.q0;
-  for (int j = 0; j < n; ++j) step_[j] = std::abs(q_[j] - from_[j]);
+  const double* reference = reference_.col(t - 1).data();
+  for (int j = 0; j < n; ++j) {
+    step_[j] = std::abs(q_[j] - from_[j]);
+    away_[j] = std::abs(q_[j] - reference[j]);
+  }
   const int first =
       (t - 1) * p_.constraintsPerStep() + 2 * static_cast<int>(p_.limitedJoints.size());
+  // Per body, not per pair: each body is in a pair with every obstacle near it. A plain loop:
+  // Eigen's reductions of dynamic size cost more than the arithmetic at n = 7.
+  for (std::size_t b = 0; b < pairBodies_.size(); ++b) {
+    const double* rates = p_.bodyRates.col(pairBodies_[b]).data();
+    double drift = 0, move = 0;
+    for (int j = 0; j < n; ++j) {
+      drift += rates[j] * away_[j];
+      move += rates[j] * step_[j];
+    }
+    bodyDrift_[b] = drift;
+    bodyMove_[b] = move;
+  }
   bool any = false;
   for (int i = 0; i < pairs; ++i) {
     const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
@@ -239,13 +263,9 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
       any = true;
       continue;
     }
-    // Every sample of the move is within |q_t - last| + |q_t - q_{t-1}| of the last one. A
-    // plain loop: Eigen's reductions of dynamic size cost more than the arithmetic at n = 7.
-    const double* rates = p_.bodyRates.col(p_.pairs[i].body).data();
-    const double* last = lastConfiguration_.col(slot).data();
-    double moved = 0;
-    for (int j = 0; j < n; ++j) moved += rates[j] * (std::abs(q_[j] - last[j]) + step_[j]);
-    lowerBound_[i] = lastDistance_[slot] - moved;
+    // Every sample of the move is within |q_t - reference| + |q_t - q_{t-1}| of the reference.
+    const int b = pairBody_[i];
+    lowerBound_[i] = lastDistance_[slot] - bodyDrift_[b] - bodyMove_[b];
     if (lowerBound_[i] > p_.margin + m.lambda[first + i] / m.mu) measure_[i] = 0;
     any = any || measure_[i];
   }
@@ -255,18 +275,19 @@ bool Evaluator::selectPairs(int t, const Eigen::VectorXd& x, const Multipliers& 
 void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& m, bool derivatives,
                               Evaluation& out) {
   const int pairs = static_cast<int>(p_.pairs.size());
-  if (std::find(measure_.begin(), measure_.end(), 1) != measure_.end())
-    collisions_->evaluate(from_, q_, data_, &measure_, false);
+  const bool measured = std::find(measure_.begin(), measure_.end(), 1) != measure_.end();
+  if (measured) collisions_->evaluate(from_, q_, data_, &measure_, false);
   for (int i = 0; i < pairs; ++i) {
     const double lambda = m.lambda[constraintIndex_];
+    const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
     if (!measure_[i]) {  // g <= margin - lowerBound < -lambda/mu: inactive, exactly as measured
       addInequality(p_.margin - lowerBound_[i], lambda, m.mu, false, out);
+      // q_t becomes the step's reference below: the bound moves there with it.
+      if (measured) lastDistance_[slot] -= bodyDrift_[pairBody_[i]];
       continue;
     }
     const StepCollisions::PairDistance& r = collisions_->result(i);
-    const Eigen::Index slot = static_cast<Eigen::Index>(t - 1) * pairs + i;
     lastDistance_[slot] = r.distance;
-    lastConfiguration_.col(slot) = q_;
     const double g = p_.margin - r.distance;
     // Only an active constraint needs its gradient, and only then is it computed.
     const bool active = derivatives && g + lambda / m.mu > 0;
@@ -278,6 +299,7 @@ void Evaluator::addCollisions(int t, const Eigen::VectorXd&, const Multipliers& 
       addInequality(g, lambda, m.mu, active, out);
     }
   }
+  if (measured) reference_.col(t - 1) = q_;
 }
 
 void Evaluator::addCoupledInequality(int t, double g, double s,

@@ -136,11 +136,20 @@ class Evaluator {
   Eigen::MatrixXd pairHessian_;
   int constraintIndex_ = 0;
   std::unique_ptr<StepCollisions> collisions_;
-  /// Skipping pairs that cannot be active: per (step, pair) the last measured distance and the
-  /// q_t it was measured at. Distances change by at most bodyRates . |dq|, so a pair whose
-  /// lower bound stays beyond margin + lambda/mu adds nothing and needs no measurement.
+  /// Skipping pairs that cannot be active: per step a reference configuration (the q_t its
+  /// pairs were last measured at) and per (step, pair) a lower bound on the pair's distance
+  /// there (the measured one, or for a pair not measured then its bound moved along). Distances
+  /// change by at most bodyRates . |dq|, so a pair whose bound stays beyond margin + lambda/mu
+  /// adds nothing and needs no measurement. One reference per step, not per pair: |q_t -
+  /// reference| is computed once for all pairs.
   Eigen::VectorXd lastDistance_;
-  Eigen::MatrixXd lastConfiguration_;
+  Eigen::MatrixXd reference_;  ///< n x T
+  Eigen::VectorXd away_;       ///< |q_t - reference| of the current step
+  std::vector<int> pairBodies_;  ///< the collision bodies in a pair, each once
+  std::vector<int> pairBody_;    ///< per pair: its body's index in pairBodies_
+  /// Per entry of pairBodies_, at the current step: bodyRates . away_ and bodyRates . |q_t -
+  /// q_{t-1}| (how far the body may have moved from the reference and along the move).
+  std::vector<double> bodyDrift_, bodyMove_;
   std::vector<char> measure_;     ///< per pair of the current step: 1 to measure
   Eigen::VectorXd lowerBound_;    ///< per pair of the current step, when not measured
   std::vector<char> reachSteps_;  ///< per step 0..T: 1 when a reach task needs kinematics
