@@ -191,6 +191,46 @@ TEST_CASE("every iteration is logged with its cost and violation") {
   CHECK(logs.front().cost > logs.back().cost);
 }
 
+TEST_CASE("the log says how much of each step the line search took") {
+  const Solved& s = reachObjA();
+  int evaluations = 0;
+  Result r = solve(s.problem, s.specs.solver, [&](const IterationLog& it) {
+    CHECK(it.evaluations >= 1);
+    if (it.accepted) CHECK((it.stepLength > 0 && it.stepLength <= 1));
+    evaluations += it.evaluations;
+  });
+  CHECK(evaluations >= r.iterations);
+}
+
+TEST_CASE("pairs skipped as too far away change nothing: the same merit as measuring all") {
+  // An evaluator keeps bounds from earlier evaluations and skips the pairs they prove inactive;
+  // a fresh one measures every pair. Along the way from the start to the solution they agree.
+  const Solved& s = reachObjA();
+  const Problem& p = s.problem;
+  Multipliers m;
+  m.lambda.setZero(p.T * p.constraintsPerStep());
+  m.mu = 100;
+  Evaluator remembering(p);
+  Evaluation kept = remembering.makeEvaluation();
+  const Eigen::VectorXd from = p.stationary();
+  for (int i = 0; i <= 10; ++i) {
+    const Eigen::VectorXd x = from + (i / 10.0) * (s.result.x - from);
+    remembering.evaluate(x, m, true, kept);
+    Evaluator fresh(p);
+    Evaluation all = fresh.makeEvaluation();
+    fresh.evaluate(x, m, true, all);
+    INFO("at " << i << "/10 of the way");
+    CHECK(kept.merit == doctest::Approx(all.merit).epsilon(1e-12));
+    CHECK(kept.maxViolation == doctest::Approx(all.maxViolation).epsilon(1e-12));
+    CHECK((kept.gradient - all.gradient).cwiseAbs().maxCoeff() <= 1e-9 * (1 + all.gradient.norm()));
+    // A skipped pair reports its bound: never less than the true value, and still inactive.
+    for (Eigen::Index c = 0; c < all.g.size(); ++c) {
+      CHECK(kept.g[c] >= all.g[c] - 1e-12);
+      if (kept.g[c] != doctest::Approx(all.g[c])) CHECK(kept.g[c] < 0);
+    }
+  }
+}
+
 TEST_CASE("k = 1 (velocities) plans too") {
   KinematicModel m = testarms::arm7();
   Specs specs = loadSpecs(kConfigs + "/reach_objA.yaml");

@@ -45,7 +45,7 @@ class BandedMatrix {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> band_;
   /// The factor's columns below the diagonal, contiguous (entry j (p + 1) + r is L(j + r, j)),
   /// written as the rows are factorised: the row updates read a column of L, which in band_
-  /// is strided.
+  /// is strided. Allocated by the first factorize(): only a factor needs it.
   Eigen::VectorXd columns_;
   /// Per row, its first nonzero column (set by factorize; the band's edge before).
   std::vector<int> first_;
