@@ -126,7 +126,8 @@ Quality assess(const Problem& p, const Eigen::VectorXd& x) {
 void printHeader(bool withIpopt) {
   std::printf("| T | KOMO ms (CPU) | KOMO ms (wall) | iters | cost | max viol | on target");
   if (withIpopt)
-    std::printf(" | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
+    std::printf(
+        " | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
   std::printf(" |\n|---|---|---|---|---|---|---");
   if (withIpopt) std::printf("|---|---|---|---|---|---");
   std::printf("|\n");
@@ -147,12 +148,14 @@ void perturb(int seed, Eigen::VectorXd& q0, Eigen::Vector3d& targetOffset) {
   std::mt19937 random(static_cast<unsigned>(seed));
   std::uniform_real_distribution<double> unit(-0.5, 0.5);
   for (Eigen::Index j = 0; j < q0.size(); ++j) q0[j] += 0.6 * unit(random);
-  targetOffset += Eigen::Vector3d(0.2 * unit(random), 0.3 * unit(random), 0.05 * (unit(random) + 0.5));
+  targetOffset +=
+      Eigen::Vector3d(0.2 * unit(random), 0.3 * unit(random), 0.05 * (unit(random) + 0.5));
 }
 
 void printIteration(const IterationLog& l) {
-  std::printf("  iteration %2d outer %d cost %.5f violation %.1e damping %.1e step %.4f (%d trials)\n",
-              l.iteration, l.outer, l.cost, l.maxViolation, l.damping, l.stepLength, l.evaluations);
+  std::printf(
+      "  iteration %2d outer %d cost %.5f violation %.1e damping %.1e step %.4f (%d trials)\n",
+      l.iteration, l.outer, l.cost, l.maxViolation, l.damping, l.stepLength, l.evaluations);
 }
 
 void benchmark(const Scene& scene, const BenchOptions& o) {
@@ -187,7 +190,8 @@ void benchmark(const Scene& scene, const BenchOptions& o) {
       if (last)
         std::printf("\nT = %d, %zu constrained pairs, the last run's iterations:\n", T,
                     problem.pairs.size());
-      r = solve(problem, specs.solver, last ? IterationCallback(printIteration) : IterationCallback());
+      r = solve(problem, specs.solver,
+                last ? IterationCallback(printIteration) : IterationCallback());
       komoCpu.push_back(1e3 * (cpuSeconds() - c));
       komoWall.push_back(1e3 * (wallSeconds() - w));
 #ifdef KOMO_BENCH_IPOPT

@@ -66,6 +66,7 @@ class AugmentedLagrangian {
       if (stop && stop()) return finish(r, Status::Stopped, "stop requested");
       const double used = damping;
       const double before = current_.merit;
+      trials_ = 0;  // stays 0 when the factorisation fails
       const bool accepted = newtonStep(damping) && lineSearch();
       if (nan_ || !std::isfinite(current_.merit))
         return finish(r, Status::NumericalFailure, "NaN in the objective or the step");
@@ -116,9 +117,8 @@ class AugmentedLagrangian {
   /// Backtracking (Armijo) along the step; on success the trial becomes the current iterate.
   bool lineSearch() {
     const double slope = current_.gradient.dot(step_);  // half the directional derivative
-    trials_ = 0;
     // Halving, not quartering: a rejected full step mostly overshot a constraint that became
-    // active, and half of it keeps more of the progress (fewer iterations on every scene).
+    // active, and half of it keeps more of the progress (fewer iterations on both shipped scenes).
     for (alpha_ = 1.0; alpha_ >= 1.0 / 256; alpha_ *= 0.5) {
       ++trials_;
       trialX_ = x_ + alpha_ * step_;

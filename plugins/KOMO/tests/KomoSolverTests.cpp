@@ -195,8 +195,7 @@ TEST_CASE("the log says how much of each step the line search took") {
   const Solved& s = reachObjA();
   int evaluations = 0;
   Result r = solve(s.problem, s.specs.solver, [&](const IterationLog& it) {
-    CHECK(it.evaluations >= 1);
-    if (it.accepted) CHECK((it.stepLength > 0 && it.stepLength <= 1));
+    if (it.accepted) CHECK((it.evaluations >= 1 && it.stepLength > 0 && it.stepLength <= 1));
     evaluations += it.evaluations;
   });
   CHECK(evaluations >= r.iterations);

@@ -143,8 +143,8 @@ class Evaluator {
   /// adds nothing and needs no measurement. One reference per step, not per pair: |q_t -
   /// reference| is computed once for all pairs.
   Eigen::VectorXd lastDistance_;
-  Eigen::MatrixXd reference_;  ///< n x T
-  Eigen::VectorXd away_;       ///< |q_t - reference| of the current step
+  Eigen::MatrixXd reference_;    ///< n x T
+  Eigen::VectorXd away_;         ///< |q_t - reference| of the current step
   std::vector<int> pairBodies_;  ///< the collision bodies in a pair, each once
   std::vector<int> pairBody_;    ///< per pair: its body's index in pairBodies_
   /// Per entry of pairBodies_, at the current step: bodyRates . away_ and bodyRates . |q_t -

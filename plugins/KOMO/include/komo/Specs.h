@@ -58,8 +58,8 @@ struct SolverOptions {
   /// clipped steps of the first iterations overshoot into collisions the Gauss-Newton model
   /// does not yet see, and the line search then spends iterations on fractions of a step.
   double maxStep = 0.25;
-  double stepTolerance = 1e-4;        ///< an inner loop ends when steps get this small (rad)
-  int innerSteps = 30;                ///< Gauss-Newton steps per multiplier update, at most
+  double stepTolerance = 1e-4;  ///< an inner loop ends when steps get this small (rad)
+  int innerSteps = 30;          ///< Gauss-Newton steps per multiplier update, at most
 };
 
 struct Specs {
