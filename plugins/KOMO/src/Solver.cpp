@@ -79,8 +79,10 @@ class AugmentedLagrangian {
         log({r.iterations, outer, current_.cost, current_.maxViolation, used, accepted,
              accepted ? alpha_ : 0.0, trials_});
       const double decrease = before - current_.merit;
+      // A merit falling by less than 3e-4 of itself: the multipliers, not more steps, are what
+      // is missing (1e-4 spent 2-4 more steps per round on the iiwa for the same result).
       const bool small = (accepted && alpha_ * stepNorm_ < o_.stepTolerance) ||
-                         (accepted && decrease < 1e-4 * std::abs(current_.merit));
+                         (accepted && decrease < 3e-4 * std::abs(current_.merit));
       const bool stuck =
           !accepted && damping > 1e10 * std::max(1.0, meanDiagonal(current_.hessian));
       if (!small && !stuck && inner < o_.innerSteps) continue;
