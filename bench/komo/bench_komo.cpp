@@ -4,9 +4,12 @@
 // same scene; the specs are configs/komo/reach_objA.yaml with T = 25, 50, 100, 200. IPOPT solves
 // the identical problem when built with it; KOMO and IPOPT runs alternate, the same number of
 // each, and every figure is a true median.
-//   bench_komo [runs] [reference] [komo]   prints Markdown tables; `runs` of each solver
-//                                   (default 7); `reference`: the reference scene only; `komo`:
-//                                   KOMO alone (no IPOPT column), for profiling the solver
+//   bench_komo [runs] [reference] [komo] [T=N] [log]   prints Markdown tables; `runs` of each
+//                                   solver (default 7); `reference`: the reference scene only;
+//                                   `komo`: KOMO alone (no IPOPT column), for profiling the solver;
+//                                   `T=N`: that T only; `log`: KOMO's iterations of the last run;
+//                                   `max_step=X`: solver.max_step X (rad) instead of the specs';
+//                                   `perturb=SEED`: start and target moved randomly (perturb())
 #include <relact/testing/Harness.h>
 #include <time.h>
 #include <yaml-cpp/yaml.h>
@@ -17,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -122,13 +126,41 @@ Quality assess(const Problem& p, const Eigen::VectorXd& x) {
 void printHeader(bool withIpopt) {
   std::printf("| T | KOMO ms (CPU) | KOMO ms (wall) | iters | cost | max viol | on target");
   if (withIpopt)
-    std::printf(" | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
+    std::printf(
+        " | IPOPT ms (CPU) | IPOPT ms (wall) | iters | cost | max viol | IPOPT / KOMO (CPU)");
   std::printf(" |\n|---|---|---|---|---|---|---");
   if (withIpopt) std::printf("|---|---|---|---|---|---");
   std::printf("|\n");
 }
 
-void benchmark(const Scene& scene, int runs, bool withIpopt) {
+struct BenchOptions {
+  int runs = 7;
+  bool withIpopt = false;
+  std::vector<int> steps{25, 50, 100, 200};
+  bool log = false;
+  double maxStep = 0;    ///< solver.max_step instead of the specs' (when > 0)
+  int perturbation = 0;  ///< seed of a variation of the problem (perturb), 0: none
+};
+
+/// A variation of the problem, the same for every build: the start moved by up to 0.3 rad per
+/// joint, the target by up to 10 cm across the table, 15 cm along it and 5 cm up.
+void perturb(int seed, Eigen::VectorXd& q0, Eigen::Vector3d& targetOffset) {
+  std::mt19937 random(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<double> unit(-0.5, 0.5);
+  for (Eigen::Index j = 0; j < q0.size(); ++j) q0[j] += 0.6 * unit(random);
+  targetOffset +=
+      Eigen::Vector3d(0.2 * unit(random), 0.3 * unit(random), 0.05 * (unit(random) + 0.5));
+}
+
+void printIteration(const IterationLog& l) {
+  std::printf(
+      "  iteration %2d outer %d cost %.5f violation %.1e damping %.1e step %.4f (%d trials)\n",
+      l.iteration, l.outer, l.cost, l.maxViolation, l.damping, l.stepLength, l.evaluations);
+}
+
+void benchmark(const Scene& scene, const BenchOptions& o) {
+  const int runs = o.runs;
+  const bool withIpopt = o.withIpopt;
   testing::HarnessOptions options;
   options.baseDir = scene.baseDir;
   testing::Harness h("kernel: { rate_hz: 100 }\n" + scene.yaml, {}, options);
@@ -140,10 +172,13 @@ void benchmark(const Scene& scene, int runs, bool withIpopt) {
   std::printf("\n### %s: %d joints, %zu collision bodies\n\n", scene.name.c_str(), model.dof(),
               model.collisionBodies().size());
   printHeader(withIpopt);
-  for (int T : {25, 50, 100, 200}) {
+  for (int T : o.steps) {
     Specs specs = loadSpecs(std::string(RELACT_CONFIGS_DIR) + "/komo/reach_objA.yaml");
     specs.T = T;
-    const Problem problem(specs, model, start.q, objects, start.basePose);
+    if (o.maxStep > 0) specs.solver.maxStep = o.maxStep;
+    Eigen::VectorXd q0 = start.q;
+    if (o.perturbation > 0) perturb(o.perturbation, q0, specs.reach.at(0).offset);
+    const Problem problem(specs, model, q0, objects, start.basePose);
     std::vector<double> komoCpu, komoWall, ipoptCpu, ipoptWall;
     Result r;
 #ifdef KOMO_BENCH_IPOPT
@@ -151,7 +186,12 @@ void benchmark(const Scene& scene, int runs, bool withIpopt) {
 #endif
     for (int i = 0; i < runs; ++i) {  // alternating, so both see the same load
       double c = cpuSeconds(), w = wallSeconds();
-      r = solve(problem, specs.solver);
+      const bool last = o.log && i == runs - 1;
+      if (last)
+        std::printf("\nT = %d, %zu constrained pairs, the last run's iterations:\n", T,
+                    problem.pairs.size());
+      r = solve(problem, specs.solver,
+                last ? IterationCallback(printIteration) : IterationCallback());
       komoCpu.push_back(1e3 * (cpuSeconds() - c));
       komoWall.push_back(1e3 * (wallSeconds() - w));
 #ifdef KOMO_BENCH_IPOPT
@@ -184,25 +224,31 @@ void benchmark(const Scene& scene, int runs, bool withIpopt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
-  bool referenceOnly = false, withIpopt = false;
+  BenchOptions o;
+  o.runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
+  bool referenceOnly = false;
 #ifdef KOMO_BENCH_IPOPT
-  withIpopt = true;
+  o.withIpopt = true;
 #endif
   for (int i = 2; i < argc; ++i) {
-    if (std::string(argv[i]) == "reference") referenceOnly = true;
-    if (std::string(argv[i]) == "komo") withIpopt = false;
+    const std::string a = argv[i];
+    if (a == "reference") referenceOnly = true;
+    if (a == "komo") o.withIpopt = false;
+    if (a == "log") o.log = true;
+    if (a.rfind("T=", 0) == 0) o.steps = {std::max(1, std::atoi(a.c_str() + 2))};
+    if (a.rfind("max_step=", 0) == 0) o.maxStep = std::atof(a.c_str() + 9);
+    if (a.rfind("perturb=", 0) == 0) o.perturbation = std::atoi(a.c_str() + 8);
   }
   std::printf("load average at the start: %s; %d runs of each solver, medians\n",
-              loadAverage().c_str(), runs);
+              loadAverage().c_str(), o.runs);
   benchmark(sceneOf("reference experiment (configs/experiment/normal.yaml, URDF arm7)",
                     std::string(RELACT_CONFIGS_DIR) + "/experiment/normal.yaml"),
-            runs, withIpopt);
+            o);
   const std::string iiwa = std::string(RELACT_THIRD_PARTY_ROBOTS) + "/kuka_iiwa_meshes/model.urdf";
   if (referenceOnly)
     std::printf("\nmeshed iiwa not run (reference only)\n");
   else if (fs::exists(iiwa))
-    benchmark(meshedIiwa(iiwa), runs, withIpopt);
+    benchmark(meshedIiwa(iiwa), o);
   else
     std::printf("\nmeshed iiwa skipped: %s is absent (set RELACT_THIRD_PARTY_ROBOTS)\n",
                 iiwa.c_str());
