@@ -1,5 +1,5 @@
 # KOMO specs for the interrupt variant (interrupt.yaml): reach_objA.yaml's problem at a fine
-# time resolution (T = 3000), so that the solve lasts long enough (well over a second) for a
+# time resolution (T = 3000), so that the solve lasts long enough (about a second) for a
 # Ctrl+C to arrive while KOMO is still iterating.
 T: 3000
 duration: 4.0

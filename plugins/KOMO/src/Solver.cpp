@@ -67,7 +67,8 @@ class AugmentedLagrangian {
       const double used = damping;
       const double before = current_.merit;
       trials_ = 0;  // stays 0 when the factorisation fails
-      const bool accepted = newtonStep(damping) && lineSearch();
+      const bool accepted = newtonStep(damping) && lineSearch(stop);
+      if (stop && stop()) return finish(r, Status::Stopped, "stop requested");
       if (nan_ || !std::isfinite(current_.merit))
         return finish(r, Status::NumericalFailure, "NaN in the objective or the step");
       ++r.iterations;
@@ -117,11 +118,15 @@ class AugmentedLagrangian {
   }
 
   /// Backtracking (Armijo) along the step; on success the trial becomes the current iterate.
-  bool lineSearch() {
+  /// A stop request ends it between trials: on a long trajectory one trial's evaluation takes
+  /// long enough that waiting for the whole search would keep the activity's worker past its
+  /// stop timeout.
+  bool lineSearch(const StopFlag& stop) {
     const double slope = current_.gradient.dot(step_);  // half the directional derivative
     // Halving, not quartering: a rejected full step mostly overshot a constraint that became
     // active, and half of it keeps more of the progress (fewer iterations on both shipped scenes).
     for (alpha_ = 1.0; alpha_ >= 1.0 / 256; alpha_ *= 0.5) {
+      if (stop && stop()) return false;
       ++trials_;
       trialX_ = x_ + alpha_ * step_;
       eval_.evaluate(trialX_, m_, true, trial_);

@@ -176,10 +176,23 @@ TEST_CASE("an unreachable target is rejected") {
 
 TEST_CASE("a stop request ends the solve within one iteration") {
   const Solved& s = reachObjA();
-  int calls = 0;
-  Result r = solve(s.problem, s.specs.solver, {}, [&] { return ++calls > 3; });
+  bool stopNow = false;  // asked for once the third iteration is logged
+  Result r = solve(
+      s.problem, s.specs.solver, [&](const IterationLog& it) { stopNow = it.iteration == 3; },
+      [&] { return stopNow; });
   CHECK(r.status == Status::Stopped);
   CHECK(r.iterations == 3);
+}
+
+TEST_CASE("a stop request during a line search ends it before the next trial") {
+  const Solved& s = reachObjA();
+  int calls = 0, iterations = 0;
+  Result r = solve(
+      s.problem, s.specs.solver, [&](const IterationLog&) { ++iterations; },
+      [&] { return ++calls > 2; });  // the first check in the first iteration's line search
+  CHECK(r.status == Status::Stopped);
+  CHECK(r.iterations <= 1);
+  CHECK(iterations == r.iterations);
 }
 
 TEST_CASE("every iteration is logged with its cost and violation") {
