@@ -40,18 +40,21 @@ def rows(path):
     # "  <label>  <wall x> x  <wall us>  <cpu x> x  <cpu us>  <ratio>" per count and round
     table = {}
     for line in open(path):
-        m = re.match(r"\s*(\d+|blocks\.yaml \(12\))\s+([\d.]+) x\s+([\d.]+)\s+([\d.]+) x\s+([\d.]+)", line)
+        m = re.match(r"\s*(\d+|blocks\.yaml \(12\)(?: awake)?)\s+([\d.]+) x\s+([\d.]+)\s+([\d.]+) x\s+([\d.]+)", line)
         if m:
             table.setdefault(m.group(1), []).append((float(m.group(3)), float(m.group(5))))
     return table
 base, new = rows(sys.argv[1]), rows(sys.argv[2])
 print(f"\nus per 1 ms step, medians of {sys.argv[3]} alternating rounds x {sys.argv[4]} s simulated"
       f" (baseline = {sys.argv[5]}); real-time factor = 1000 / us")
-print(f"{'free objects':>18} {'baseline wall':>14} {'new wall':>9} {'base/new':>9}"
+print(f"{'free objects':>24} {'baseline wall':>14} {'new wall':>9} {'base/new':>9}"
       f" {'baseline CPU':>13} {'new CPU':>8} {'base/new':>9} {'new RT factor (wall)':>21}")
-for label in base:
-    bw = statistics.median(w for w, _ in base[label]); bc = statistics.median(c for _, c in base[label])
+# A row only one side prints (a case added since the baseline) is compared with the baseline's
+# row of the same scene: "blocks.yaml (12) awake" with its "blocks.yaml (12)".
+for label in new:
+    ref = label if label in base else label.replace(" awake", "")
+    bw = statistics.median(w for w, _ in base[ref]); bc = statistics.median(c for _, c in base[ref])
     nw = statistics.median(w for w, _ in new[label]); nc = statistics.median(c for _, c in new[label])
-    print(f"{label:>18} {bw:14.1f} {nw:9.1f} {bw / nw:8.2f}x {bc:13.1f} {nc:8.1f} {bc / nc:8.2f}x"
+    print(f"{label:>24} {bw:14.1f} {nw:9.1f} {bw / nw:8.2f}x {bc:13.1f} {nc:8.1f} {bc / nc:8.2f}x"
           f" {1000 / nw:20.1f}x")
 PY

@@ -7,11 +7,13 @@
 //   D  B stepped by Simbody's own SemiExplicitEulerIntegrator instead
 //   E  issue 4's reference: a bare 7-pin chain under gravity, SemiExplicitEulerIntegrator
 // then the arm beside 1, 5, 10 and 20 free blocks stacked on a table (time per step against
-// the number of free objects).
+// the number of free objects; resting blocks fall asleep, docs/world.md), and the shipped blocks
+// world with sleeping on and off.
 // Rounds alternate A, B, C, D, E; the medians are reported.
 // Usage: world_bench [rounds] [seconds] [free-objects (that part only)
-//        | blocks-yaml [free] (configs/world/blocks.yaml alone, for a profiler; `free`: its blocks on
-//          the former single Free mobilizer)]
+//        | blocks-yaml [free | tb | awake] (configs/world/blocks.yaml alone, for a profiler;
+//          `free` / `tb`: its blocks on a Free / a Translation and a Ball mobilizer whatever sleeping
+//          would choose; `awake`: sleeping off)]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -121,11 +123,12 @@ double threadCpuSeconds() {
 /// The shipped blocks world (configs/world/blocks.yaml) when count < 0.
 std::pair<double, double> runBlocks(
     int count, double seconds,
-    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::TranslationAndBall) {
+    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::Automatic, bool sleep = true) {
   const std::string scene = std::string(RELACT_ROBOTS_DIR) + "/../world/blocks.yaml";
   WorldSpec spec =
       count >= 0 ? blocksSpec(count) : parseWorldSpec(YAML::LoadFile(scene)["world"], scene);
   spec.simulation.freeObjectMobilizer = mobilizer;
+  spec.simulation.sleep = sleep;
   auto world = SimWorld::create(spec);
   const auto start = std::chrono::steady_clock::now();
   const double cpuStart = threadCpuSeconds();
@@ -138,11 +141,13 @@ std::pair<double, double> runBlocks(
 
 /// Time per step against the number of free objects, rounds alternating over the counts.
 void benchFreeObjects(int rounds, double seconds) {
-  const std::vector<int> counts{0, 1, 5, 10, 20, -1};  // 0: the baseline, arm and table
+  // 0: the baseline, arm and table; -1: blocks.yaml; -2: blocks.yaml with sleeping off.
+  const std::vector<int> counts{0, 1, 5, 10, 20, -1, -2};
   std::vector<std::vector<double>> wall(counts.size()), cpu(counts.size());
   for (int r = 0; r < rounds; ++r)
     for (std::size_t i = 0; i < counts.size(); ++i) {
-      const auto [w, c] = runBlocks(counts[i], seconds);
+      const auto [w, c] = runBlocks(std::max(counts[i], -1), seconds,
+                                    FreeObjectMobilizer::Automatic, counts[i] != -2);
       wall[i].push_back(w);
       cpu[i].push_back(c);
     }
@@ -155,7 +160,9 @@ void benchFreeObjects(int rounds, double seconds) {
       "  us/step   CPU per step / 0 objects\n");
   for (std::size_t i = 0; i < counts.size(); ++i) {
     const double w = median(wall[i]), c = median(cpu[i]);
-    const std::string label = counts[i] >= 0 ? std::to_string(counts[i]) : "blocks.yaml (12)";
+    const std::string label = counts[i] >= 0    ? std::to_string(counts[i])
+                              : counts[i] == -1 ? "blocks.yaml (12)"
+                                                : "blocks.yaml (12) awake";
     std::printf("  %16s   %16.1f x  %7.1f   %26.1f x  %7.1f   %5.2f\n", label.c_str(), w, 1e3 / w,
                 c, 1e3 / c, median(cpu[0]) / c);
   }
@@ -261,13 +268,13 @@ int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 7;
   const double seconds = argc > 2 ? std::atof(argv[2]) : 5.0;
   if (argc > 3 && std::string(argv[3]) == "blocks-yaml") {  // the shipped scene alone (profiling)
-    const bool old = argc > 4 && std::string(argv[4]) == "free";
+    const std::string variant = argc > 4 ? argv[4] : "";
+    const FreeObjectMobilizer mobilizer = variant == "free"  ? FreeObjectMobilizer::Free
+                                          : variant == "tb" ? FreeObjectMobilizer::TranslationAndBall
+                                                            : FreeObjectMobilizer::Automatic;
+    const bool sleep = variant != "awake";
     for (int r = 0; r < rounds; ++r)
-      std::printf(
-          "blocks.yaml: %.1f x (CPU)\n",
-          runBlocks(-1, seconds,
-                    old ? FreeObjectMobilizer::Free : FreeObjectMobilizer::TranslationAndBall)
-              .second);
+      std::printf("blocks.yaml: %.1f x (CPU)\n", runBlocks(-1, seconds, mobilizer, sleep).second);
     return 0;
   }
   if (argc > 3 && std::string(argv[3]) == "free-objects") {  // that part alone

@@ -8,6 +8,7 @@ add_library(relact_world STATIC
   SimbodyRobot.cpp
   JointDriver.cpp
   ContactForce.cpp
+  FreeObjectSleep.cpp
   SimWorld.cpp)
 add_library(relact::world ALIAS relact_world)
 relact_kernel_include_root(relact_world world)

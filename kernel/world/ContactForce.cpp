@@ -90,25 +90,37 @@ bool mayTouch(const ContactShape& shape, const SimTK::Vec3& local, double radius
   return true;
 }
 
-void ContactForce::applyPair(int pairIndex, const SimTK::Transform& shapePose,
-                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+bool ContactForce::penetration(int pairIndex, const SimTK::Transform& shapePose,
+                               Penetration& out) const {
   const ContactPair& pair = data_.pairs[pairIndex];
   const ContactSphere& sphere = data_.spheres[pair.sphere];
   const ContactShape& shape = data_.shapes[pair.shape];
   const SimTK::Vec3 center = bodyPoses_[sphere.body] * sphere.center;
   const SimTK::Vec3 local = ~shapePose * center;
-  if (!mayTouch(shape, local, sphere.radius)) return;
+  if (!mayTouch(shape, local, sphere.radius)) return false;
   const relact::ShapeDistance surface =
       relact::shapeDistanceLocal(shape.shape, Eigen::Vector3d(local[0], local[1], local[2]));
-  const double depth = sphere.radius - surface.distance;
-  if (depth <= 0) return;
-  const SimTK::Vec3 normal =
+  out.depth = sphere.radius - surface.distance;
+  if (out.depth <= 0) return false;
+  out.normal =
       shapePose.R() * SimTK::Vec3(surface.normal.x(), surface.normal.y(), surface.normal.z());
+  out.point = center - out.normal * (sphere.radius - out.depth);
+  return true;
+}
+
+void ContactForce::applyPair(int pairIndex, const SimTK::Transform& shapePose,
+                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+  Penetration p;
+  if (!penetration(pairIndex, shapePose, p)) return;
+  const ContactPair& pair = data_.pairs[pairIndex];
+  const ContactSphere& sphere = data_.spheres[pair.sphere];
+  const ContactShape& shape = data_.shapes[pair.shape];
+  const SimTK::Vec3& normal = p.normal;
   // Equal and opposite forces at one point on the shape's surface conserve momentum.
-  const SimTK::Vec3 point = center - normal * (sphere.radius - depth);
+  const SimTK::Vec3& point = p.point;
   const SimTK::Vec3 velocity = pointVelocity(sphere.body, point) - pointVelocity(shape.body, point);
   const double approach = -(~velocity * normal);
-  const double normalForce = std::max(0.0, pair.stiffness * depth + pair.damping * approach);
+  const double normalForce = std::max(0.0, pair.stiffness * p.depth + pair.damping * approach);
   const SimTK::Vec3 slip = velocity - (~velocity * normal) * normal;
   const double maxFriction = data_.friction * normalForce;
   double frictionGain = std::min(maxFriction / kFrictionTransitionSpeed, pair.frictionDamping);
@@ -118,7 +130,40 @@ void ContactForce::applyPair(int pairIndex, const SimTK::Transform& shapePose,
   bodyForces[sphere.body] +=
       SimTK::SpatialVec((point - bodyPoses_[sphere.body].p()) % force, force);
   bodyForces[shape.body] -= SimTK::SpatialVec((point - bodyPoses_[shape.body].p()) % force, force);
-  data_.touching.push_back({pairIndex, depth, point});
+  data_.touching.push_back({pairIndex, p.depth, point});
+}
+
+bool ContactForce::groupIsStatic(const ContactGroup& group) const {
+  auto still = [this](SimTK::MobilizedBodyIndex b) {
+    return b == SimTK::GroundIndex || (b < static_cast<int>(data_.bodyAsleep.size()) &&
+                                       data_.bodyAsleep[b]);
+  };
+  return still(group.body) && still(data_.shapes[group.shape].body);
+}
+
+void ContactForce::sortOutSleepers() const {
+  activeGroups_.clear();
+  data_.staticTouches.clear();
+  for (int g = 0; g < static_cast<int>(data_.groups.size()); ++g) {
+    const ContactGroup& group = data_.groups[g];
+    if (!groupIsStatic(group)) {
+      activeGroups_.push_back(g);
+      continue;
+    }
+    const ContactShape& shape = data_.shapes[group.shape];
+    const SimTK::Transform& pose =
+        shape.body == SimTK::GroundIndex ? shape.pose : bodyPoses_[shape.body];
+    if (!mayTouch(shape, ~pose * bodyPoses_[group.body].p(), group.reach)) continue;
+    for (int i = group.first; i < group.first + group.count; ++i) {
+      Penetration p;
+      if (penetration(i, pose, p)) data_.staticTouches.push_back({i, p.depth, p.point});
+    }
+  }
+  awakeBodies_.clear();
+  for (SimTK::MobilizedBodyIndex b : data_.bodies)
+    if (b >= static_cast<int>(data_.bodyAsleep.size()) || !data_.bodyAsleep[b])
+      awakeBodies_.push_back(b);
+  sleepVersion_ = data_.sleepVersion;
 }
 
 void ContactForce::calcForce(const SimTK::State& state,
@@ -127,18 +172,22 @@ void ContactForce::calcForce(const SimTK::State& state,
   data_.touching.clear();
   if (data_.pairs.empty()) return;
   // Each body's pose and velocity once per evaluation: Simbody's per-call cache lookup costs
-  // more than the sphere test it feeds.
+  // more than the sphere test it feeds. A sleeping body's stay as they were when it fell asleep
+  // (it is locked, at rest).
   if (bodyPoses_.empty()) {  // Ground's entries stay: identity, at rest
     bodyPoses_.resize(matter_.getNumBodies());
     bodyVelocities_.assign(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0)));
   }
-  for (SimTK::MobilizedBodyIndex b : data_.bodies) {
+  const bool sleepersChanged = sleepVersion_ != data_.sleepVersion;
+  for (SimTK::MobilizedBodyIndex b : sleepersChanged ? data_.bodies : awakeBodies_) {
     const SimTK::MobilizedBody& body = matter_.getMobilizedBody(b);
     bodyPoses_[b] = body.getBodyTransform(state);
     bodyVelocities_[b] = body.getBodyVelocity(state);
   }
   std::lock_guard<std::mutex> lock(data_.poseMutex);
-  for (const ContactGroup& group : data_.groups) {
+  if (sleepersChanged) sortOutSleepers();
+  for (int g : activeGroups_) {
+    const ContactGroup& group = data_.groups[g];
     const ContactShape& shape = data_.shapes[group.shape];
     const SimTK::Transform& pose =
         shape.body == SimTK::GroundIndex ? shape.pose : bodyPoses_[shape.body];
@@ -146,6 +195,8 @@ void ContactForce::calcForce(const SimTK::State& state,
     if (!mayTouch(shape, ~pose * bodyPoses_[group.body].p(), group.reach)) continue;
     for (int i = group.first; i < group.first + group.count; ++i) applyPair(i, pose, bodyForces);
   }
+  data_.touching.insert(data_.touching.end(), data_.staticTouches.begin(),
+                        data_.staticTouches.end());
 }
 
 }  // namespace relact::internal

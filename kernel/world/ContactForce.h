@@ -73,6 +73,12 @@ struct ContactData {
   mutable std::mutex poseMutex;  ///< guards shapes[i].pose of fixed objects
   /// Of the last evaluation; its capacity stays, so a step allocates nothing.
   mutable std::vector<ContactTouch> touching;
+  /// By MobilizedBodyIndex: the body sleeps (FreeObjectSleep). A group whose body and shape are
+  /// both asleep or fixed is not evaluated: nothing there moves, and a locked body ignores its
+  /// forces. Its touches, which stay as they were, are kept in staticTouches.
+  std::vector<char> bodyAsleep;
+  int sleepVersion = 0;  ///< changes with bodyAsleep
+  mutable std::vector<ContactTouch> staticTouches;  ///< of the groups not evaluated
 };
 
 /// Sorts data.pairs by (sphere body, shape) and fills data.groups.
@@ -95,6 +101,16 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
  private:
   void applyPair(int pairIndex, const SimTK::Transform& shapePose,
                  SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+  /// Depth (> 0 when touching), outward normal and surface point of a pair, from bodyPoses_.
+  struct Penetration {
+    double depth = 0;
+    SimTK::Vec3 normal, point;
+  };
+  bool penetration(int pairIndex, const SimTK::Transform& shapePose, Penetration& out) const;
+  bool groupIsStatic(const ContactGroup& group) const;
+  /// After a change of data_.sleepVersion: which groups and bodies are evaluated, and the touches
+  /// of the groups skipped because both sides sleep or are fixed, at the current poses.
+  void sortOutSleepers() const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   const ContactData& data_;
@@ -103,6 +119,9 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
 
   mutable std::vector<SimTK::Transform> bodyPoses_;  ///< by MobilizedBodyIndex, per evaluation
   mutable std::vector<SimTK::SpatialVec> bodyVelocities_;  ///< ground frame, per evaluation
+  mutable int sleepVersion_ = -1;  ///< data_.sleepVersion of the lists below
+  mutable std::vector<int> activeGroups_;  ///< groups with a side that can move
+  mutable std::vector<SimTK::MobilizedBodyIndex> awakeBodies_;  ///< of data_.bodies
 };
 
 }  // namespace relact::internal

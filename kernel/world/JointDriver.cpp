@@ -13,31 +13,51 @@ void JointDriver::readReference() const {
   qdotRef_ = data_.qdotRef;
 }
 
+void JointDriver::cacheIndices(const SimTK::State& state) const {
+  if (qIndex_.size() == robot_.coordinates.size()) return;
+  qIndex_.clear();
+  uIndex_.clear();
+  for (std::size_t i = 0; i < robot_.coordinates.size(); ++i) {
+    // Pins, sliders and planar joints have as many q as u, in the same order.
+    qIndex_.push_back(robot_.coordinates[i].getFirstQIndex(state) + robot_.mobility[i]);
+    uIndex_.push_back(robot_.uIndex(state, i));
+  }
+}
+
 void JointDriver::driverTorque(const SimTK::State& state) const {
   const int dof = static_cast<int>(robot_.coordinates.size());
   readReference();
+  cacheIndices(state);
+  const SimTK::Vector& q = state.getQ();
+  const SimTK::Vector& u = state.getU();
   acceleration_.resize(state.getNU());
   acceleration_ = 0;
   for (int i = 0; i < dof; ++i) {
-    const SimTK::MobilizedBody& body = robot_.coordinates[i];
     // A reference beyond a limit is held at the limit, as a real controller would: pushing
     // into the joint stop only heats the motors.
     const double target = std::clamp(qRef_[i], data_.lower[i], data_.upper[i]);
-    const int mobility = robot_.mobility[i];
-    const double error = target - body.getOneQ(state, mobility);
-    const double rateError = qdotRef_[i] - body.getOneU(state, mobility);
-    acceleration_[robot_.uIndex(state, i)] = data_.spec.kp * error + data_.spec.kd * rateError;
+    const double error = target - q[qIndex_[i]];
+    const double rateError = qdotRef_[i] - u[uIndex_[i]];
+    acceleration_[uIndex_[i]] = data_.spec.kp * error + data_.spec.kd * rateError;
   }
-  matter_.multiplyByM(state, acceleration_, inertial_);
-  if (data_.spec.gravityCompensation) {
-    matter_.multiplyBySystemJacobianTranspose(state, gravity_.getBodyForces(state), gravityForce_);
+  // M(q) a + g(q) in two of Simbody's O(bodies) passes instead of three (multiplyByM is two):
+  // M = J^T Phi J, with J the system Jacobian and Phi the bodies' spatial inertias about their
+  // origins in Ground, and g = -J^T F_gravity, so tau = J^T (Phi J a - F_gravity). Only the
+  // robot's bodies move under a (the free objects hang from Ground) or feed its joints' torques.
+  matter_.multiplyBySystemJacobian(state, acceleration_, bodyAcceleration_);
+  bodyForce_.resize(matter_.getNumBodies());
+  bodyForce_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  const SimTK::Vector_<SimTK::SpatialVec>* gravity =
+      data_.spec.gravityCompensation ? &gravity_.getBodyForces(state) : nullptr;
+  for (const SimTK::MobilizedBody& link : robot_.links) {
+    const SimTK::MobilizedBodyIndex b = link.getMobilizedBodyIndex();
+    if (b == SimTK::GroundIndex) continue;
+    bodyForce_[b] = link.getBodySpatialInertiaInGround(state) * bodyAcceleration_[b];
+    if (gravity) bodyForce_[b] -= (*gravity)[b];  // cancel what gravity applies
   }
-  for (int i = 0; i < dof; ++i) {
-    const int u = robot_.uIndex(state, i);
-    double tau = inertial_[u];
-    if (data_.spec.gravityCompensation) tau -= gravityForce_[u];  // cancel what gravity applies
-    data_.applied[i] = std::clamp(tau, -data_.effort[i], data_.effort[i]);
-  }
+  matter_.multiplyBySystemJacobianTranspose(state, bodyForce_, torque_);
+  for (int i = 0; i < dof; ++i)
+    data_.applied[i] = std::clamp(torque_[uIndex_[i]], -data_.effort[i], data_.effort[i]);
 }
 
 void JointDriver::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
@@ -48,11 +68,11 @@ void JointDriver::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::Spa
   } else {
     data_.applied.setZero();
   }
+  cacheIndices(state);
+  const SimTK::Vector& u = state.getU();
   for (int i = 0; i < dof; ++i) {
-    const SimTK::MobilizedBody& body = robot_.coordinates[i];
-    const int mobility = robot_.mobility[i];
-    const double friction = -data_.damping[i] * body.getOneU(state, mobility);
-    body.applyOneMobilityForce(state, mobility, data_.applied[i] + friction, mobilityForces);
+    const double friction = -data_.damping[i] * u[uIndex_[i]];
+    mobilityForces[uIndex_[i]] += data_.applied[i] + friction;  // applyOneMobilityForce's sum
   }
 }
 

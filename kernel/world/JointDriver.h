@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <mutex>
+#include <vector>
 
 #include "world/SimbodyRobot.h"
 #include "world/WorldSpec.h"
@@ -38,6 +39,8 @@ class JointDriver : public SimTK::Force::Custom::Implementation {
  private:
   void readReference() const;
   void driverTorque(const SimTK::State& state) const;
+  /// q and u indices of the joints (fixed once the system is built; locks do not move them).
+  void cacheIndices(const SimTK::State& state) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   SimTK::Force::Gravity gravity_;
@@ -45,7 +48,9 @@ class JointDriver : public SimTK::Force::Custom::Implementation {
   const JointDriverData& data_;
   // Workspaces, sized once: calcForce runs every step and must not allocate.
   mutable Eigen::VectorXd qRef_, qdotRef_;
-  mutable SimTK::Vector acceleration_, inertial_, gravityForce_;
+  mutable std::vector<int> qIndex_, uIndex_;
+  mutable SimTK::Vector acceleration_, torque_;
+  mutable SimTK::Vector_<SimTK::SpatialVec> bodyAcceleration_, bodyForce_;
 };
 
 }  // namespace relact::internal

@@ -11,6 +11,7 @@
 #include "common/InputError.h"
 #include "relact/ShapeGeometry.h"
 #include "world/ContactForce.h"
+#include "world/FreeObjectSleep.h"
 #include "world/JointDriver.h"
 #include "world/SimbodyRobot.h"
 #include "world/UrdfRobot.h"
@@ -135,6 +136,7 @@ struct SimWorld::Impl {
   std::unique_ptr<SimTK::Integrator> integrator;
   SimTK::State state;
   SimTK::Vector qdot;  ///< workspace of semiExplicitStep
+  FreeObjectSleep sleep;
   bool hasFreeObjects = false;
   double step = 1e-3;
   long long steps = 0;  ///< time = steps * step, without round-off drift
@@ -169,6 +171,8 @@ struct SimWorld::Impl {
   double pointEffectiveMass(const SimTK::State& state, const SimTK::Matrix& MInv,
                             SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station) const;
   void makeIntegrator(const SimTK::State& state);
+  void setUpSleep();
+  bool sleepEnabled() const;
   void updateSnapshot();
   void stepOnce();
   void semiExplicitStep();
@@ -222,19 +226,30 @@ void SimWorld::Impl::buildObjects() {
   }
 }
 
-// A free object moves on two mobilizers, a Translation carrying a massless frame and a Ball at
-// the object's centre, rather than on one Free: the same six degrees of freedom and the same
-// equations of motion (both put the rotation about the body origin, the translation in
-// Ground), but Simbody inverts two 3x3 articulated inertias per object in closed form instead of
-// one 6x6 through LAPACK, which was a sixth of a blocks-world step (bench/world/RESULTS.md).
+bool SimWorld::Impl::sleepEnabled() const {
+  // RK-Merson keeps its own state (a lock would need it restarted); it is for accuracy checks.
+  return spec.simulation.sleep && spec.simulation.integrator == IntegratorType::SemiExplicitEuler;
+}
+
+// Without sleeping, a free object moves on two mobilizers, a Translation carrying a massless
+// frame and a Ball at the object's centre, rather than on one Free: the same six degrees of
+// freedom and the same equations of motion (both put the rotation about the body origin, the
+// translation in Ground), but Simbody inverts two 3x3 articulated inertias per object in closed
+// form instead of one 6x6 through LAPACK, which was a sixth of a blocks-world step. With
+// sleeping, most objects of a resting world are locked, which skips that inverse, and a locked
+// Free is one body to carry through Simbody's passes instead of two: Free is then cheaper
+// (bench/world/RESULTS.md, session 6).
 void SimWorld::Impl::addFreeObject(const SimTK::Body::Rigid& body) {
-  if (spec.simulation.freeObjectMobilizer == FreeObjectMobilizer::Free) {
+  const FreeObjectMobilizer choice = spec.simulation.freeObjectMobilizer;
+  if (choice == FreeObjectMobilizer::Free ||
+      (choice == FreeObjectMobilizer::Automatic && sleepEnabled())) {
     objectBodies.push_back(SimTK::MobilizedBody::Free(matter.updGround(), body));
     objectCarriers.push_back(objectBodies.back());
     return;
   }
   objectCarriers.push_back(SimTK::MobilizedBody::Translation(
       matter.updGround(), SimTK::Transform(), SimTK::Body::Massless(), SimTK::Transform()));
+  gravity->setDefaultBodyIsExcluded(objectCarriers.back(), true);  // massless: no weight anyway
   objectBodies.push_back(SimTK::MobilizedBody::Ball(objectCarriers.back(), SimTK::Transform(), body,
                                                     SimTK::Transform()));
 }
@@ -374,6 +389,13 @@ void SimWorld::Impl::makeIntegrator(const SimTK::State& initial) {
   integrator->initialize(initial);
 }
 
+void SimWorld::Impl::setUpSleep() {
+  contact.bodyAsleep.assign(matter.getNumBodies(), 0);
+  SleepSettings settings;
+  settings.enabled = sleepEnabled() && hasFreeObjects;
+  sleep.setUp(settings, step, objectBodies, objectCarriers, contact, *gravity, state);
+}
+
 namespace {
 
 /// x += h y. SimTK's `x += h * y` makes a temporary and reaches every element through a
@@ -455,6 +477,7 @@ void SimWorld::Impl::build() {
   system.realize(initial, SimTK::Stage::Position);
   setUpContactPairs(initial);
   makeIntegrator(initial);
+  setUpSleep();
   warnAboutStartingPenetration();
   updateSnapshot();
 }
@@ -517,6 +540,7 @@ void SimWorld::Impl::stepOnce() {
     while (integrator->getTime() < target - 1e-12) integrator->stepTo(target);
   } else {
     semiExplicitStep();
+    if (sleep.update(state)) system.realize(state, SimTK::Stage::Position);
   }
   ++steps;
 }
@@ -612,6 +636,7 @@ void SimWorld::setObjectVelocity(const std::string& name, const Eigen::Vector3d&
     throw std::invalid_argument("SimWorld::setObjectVelocity: object '" + name +
                                 "' is fixed and cannot move");
   SimTK::State state = impl_->current();
+  impl_->sleep.wake(state, i);
   impl_->setObjectVelocity(state, i, toSimbody(angular), toSimbody(linear));
   impl_->restart(std::move(state));
   impl_->updateSnapshot();
@@ -623,9 +648,12 @@ void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
   const std::size_t i = impl_->objectIndex(name, "SimWorld::moveObject");
   SimTK::State state = impl_->current();
   if (objects[i].info.fixed) {
+    // What rested on it, or now lies in its way, has to feel it again.
+    impl_->sleep.wakeAll(state);
     std::lock_guard<std::mutex> poseLock(impl_->contact.poseMutex);
     impl_->contact.shapes[i].pose.updP() = toSimbody(pos);
   } else {
+    impl_->sleep.wake(state, i);  // and what rests on it: it falls when its support goes
     // Read from the live state: a copied State's cache is not trusted by Simbody.
     SimTK::Transform pose = impl_->objectBodies[i].getBodyTransform(impl_->current());
     pose.updP() = toSimbody(pos);
@@ -639,6 +667,14 @@ void SimWorld::moveObject(const std::string& name, const Eigen::Vector3d& pos) {
 std::optional<relact::ObjectInfo> SimWorld::floor() const {
   if (!impl_->spec.floor) return std::nullopt;
   return floorObject();
+}
+
+std::vector<std::string> SimWorld::sleepingObjects() const {
+  std::lock_guard<std::mutex> lock(impl_->stepMutex);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < impl_->spec.objects.size(); ++i)
+    if (impl_->sleep.asleep(i)) names.push_back(impl_->spec.objects[i].info.name);
+  return names;
 }
 
 std::vector<std::string> SimWorld::warnings() const {

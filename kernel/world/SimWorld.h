@@ -28,6 +28,8 @@ class SimWorld : public relact::World {
   /// rad/s and m/s), e.g. to throw it. Unknown or fixed object: std::invalid_argument.
   void setObjectVelocity(const std::string& name, const Eigen::Vector3d& angular,
                          const Eigen::Vector3d& linear);
+  /// Names of the free objects asleep now (resting, locked until touched; docs/world.md).
+  std::vector<std::string> sleepingObjects() const;
   /// Things the kernel should log: massless links, approximated meshes, missing effort limits.
   std::vector<std::string> warnings() const;
 

@@ -145,7 +145,7 @@ ObjectSpec parseObject(ConfigNode node) {
 }
 
 SimulationSpec parseSimulation(const ConfigNode& node) {
-  node.checkKeys({"integrator", "step", "accuracy"});
+  node.checkKeys({"integrator", "step", "accuracy", "sleep"});
   SimulationSpec sim;
   if (node.has("integrator"))
     sim.integrator = node["integrator"].choice({"semi_explicit_euler", "rk_merson"}) == "rk_merson"
@@ -157,6 +157,7 @@ SimulationSpec parseSimulation(const ConfigNode& node) {
     if (sim.step > 1e-3) step.mustBe("at most 0.001 s (the driver runs at 1 kHz or faster)");
   }
   if (node.has("accuracy")) sim.accuracy = node["accuracy"].positive();
+  if (node.has("sleep")) sim.sleep = node["sleep"].boolean();
   return sim;
 }
 

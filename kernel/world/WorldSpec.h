@@ -58,14 +58,17 @@ struct ObjectSpec {
 enum class IntegratorType { SemiExplicitEuler, RungeKuttaMerson };
 
 /// How a free object is mobilized in Simbody (same motion, different cost; SimWorld.cpp says
-/// why). Not a scenario key: `Free` is the former choice, kept for the world benchmark's baseline.
-enum class FreeObjectMobilizer { TranslationAndBall, Free };
+/// why). Not a scenario key; the benchmark and tests force one or the other. Automatic: Free
+/// when resting objects sleep (a locked Free is one cheap body), TranslationAndBall otherwise.
+enum class FreeObjectMobilizer { Automatic, TranslationAndBall, Free };
 
 struct SimulationSpec {
   IntegratorType integrator = IntegratorType::SemiExplicitEuler;
-  FreeObjectMobilizer freeObjectMobilizer = FreeObjectMobilizer::TranslationAndBall;
+  FreeObjectMobilizer freeObjectMobilizer = FreeObjectMobilizer::Automatic;
   double step = 1e-3;      ///< fixed step (semi-explicit Euler) or maximum step (RK-Merson), s
   double accuracy = 1e-4;  ///< RK-Merson only
+  /// Resting free objects sleep until touched (FreeObjectSleep); semi-explicit Euler only.
+  bool sleep = true;
 };
 
 struct ContactSpec {

@@ -14,7 +14,8 @@ add_executable(world_tests
   MarkerTests.cpp
   VisualCollisionTests.cpp
   BlocksWorldTests.cpp
-  StackStabilityTests.cpp)
+  StackStabilityTests.cpp
+  SleepTests.cpp)
 target_link_libraries(world_tests PRIVATE relact::world ${Simbody_LIBRARIES} doctest::doctest
                                          Threads::Threads)
 target_compile_options(world_tests PRIVATE -UNDEBUG)
@@ -22,6 +23,6 @@ target_compile_definitions(world_tests PRIVATE
   RELACT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/configs/robots"
   RELACT_THIRD_PARTY_ROBOTS="${RELACT_THIRD_PARTY_ROBOTS}"
   RELACT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-foreach(suite spec urdf kinematics dynamics contact robots geometry blocks stack)
+foreach(suite spec urdf kinematics dynamics contact robots geometry blocks stack sleep)
   add_test(NAME world.${suite} COMMAND world_tests --test-suite=world.${suite})
 endforeach()

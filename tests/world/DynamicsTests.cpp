@@ -4,11 +4,15 @@
 
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <thread>
 #include <utility>
 #include <vector>
 
 #include "WorldTestUtil.h"
+#include "world/JointDriver.h"
+#include "world/SimbodyRobot.h"
 
 using namespace relact;
 using namespace relact::internal;
@@ -68,6 +72,56 @@ WorldSpec armWorld(const std::string& robot, const Eigen::VectorXd& q0) {
 }  // namespace
 
 TEST_SUITE("world.dynamics") {
+  TEST_CASE("the driver's M(q) a + g(q) equals Simbody's multiplyByM plus the gravity torques") {
+    // Robots with pins, a planar base, a slider, mimic couplers and a free base, beside a free
+    // block (whose mobilities the driver must leave alone), at random q and u.
+    for (const std::string urdf : {"arm7.urdf", "mobile_manipulator.urdf", "humanoid.urdf"}) {
+      CAPTURE(urdf);
+      const RobotDescription description = loadRobotDescription(test::robotPath(urdf));
+      SimTK::MultibodySystem system;
+      SimTK::SimbodyMatterSubsystem matter(system);
+      SimTK::GeneralForceSubsystem forces(system);
+      SimTK::Force::Gravity gravity(forces, matter, SimTK::Vec3(0, 0, -9.81));
+      const SimbodyRobot robot =
+          addRobotToSimbody(matter, forces, description, Eigen::Isometry3d::Identity());
+      SimTK::MobilizedBody::Free(matter.updGround(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
+                                 SimTK::Body::Rigid(SimTK::MassProperties(0.1, SimTK::Vec3(0),
+                                                                          SimTK::Inertia(1e-4))),
+                                 SimTK::Transform());
+      const int dof = static_cast<int>(robot.coordinates.size());
+      JointDriverData data;
+      data.lower = Eigen::VectorXd::Constant(dof, -10);
+      data.upper = Eigen::VectorXd::Constant(dof, 10);
+      data.effort = Eigen::VectorXd::Constant(dof, std::numeric_limits<double>::infinity());
+      data.damping = Eigen::VectorXd::Zero(dof);
+      data.qRef = Eigen::VectorXd::Random(dof);
+      data.qdotRef = Eigen::VectorXd::Random(dof);
+      data.applied = Eigen::VectorXd::Zero(dof);
+      SimTK::Force::Custom(forces, new JointDriver(matter, gravity, robot, data));
+      SimTK::State state = system.realizeTopology();
+      system.realize(state, SimTK::Stage::Time);
+      std::mt19937 random(7);
+      std::uniform_real_distribution<double> uniform(-0.8, 0.8);
+      for (int i = 0; i < state.getNQ(); ++i) state.updQ()[i] = uniform(random);
+      for (int i = 0; i < state.getNU(); ++i) state.updU()[i] = uniform(random);
+      matter.normalizeQuaternions(state);
+      system.realize(state, SimTK::Stage::Dynamics);
+      SimTK::Vector a(state.getNU(), 0.0), Ma, g;
+      for (int i = 0; i < dof; ++i) {
+        const int u = robot.uIndex(state, i);
+        const double q = robot.coordinates[i].getOneQ(state, robot.mobility[i]);
+        a[u] = data.spec.kp * (data.qRef[i] - q) + data.spec.kd * (data.qdotRef[i] - state.getU()[u]);
+      }
+      matter.multiplyByM(state, a, Ma);
+      matter.multiplyBySystemJacobianTranspose(state, gravity.getBodyForces(state), g);
+      for (int i = 0; i < dof; ++i) {
+        const int u = robot.uIndex(state, i);
+        CAPTURE(i);
+        CHECK(data.applied[i] == doctest::Approx(Ma[u] - g[u]).epsilon(1e-9).scale(1));
+      }
+    }
+  }
+
   TEST_CASE("the shipped robots load without a warning about their own URDF") {
     const std::vector<std::pair<std::string, std::string>> robots = {
         {"arm7.urdf", "[0, -0.4, 0, -2.0, 0, 1.6, 0.8]"},

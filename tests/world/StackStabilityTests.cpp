@@ -50,7 +50,14 @@ double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 TEST_SUITE("world.stack") {
   TEST_CASE("a tower of ten blocks stands for ten seconds while the arm moves beside it") {
-    auto world = SimWorld::create(towerWorld(10));
+    // Awake all the time (the contact itself holds the tower), and with sleeping as shipped.
+    bool sleep = false;
+    SUBCASE("sleeping off") { sleep = false; }
+    SUBCASE("sleeping on") { sleep = true; }
+    CAPTURE(sleep);
+    WorldSpec spec = towerWorld(10);
+    spec.simulation.sleep = sleep;
+    auto world = SimWorld::create(spec);
     std::vector<ObjectInfo> start;
     for (const ObjectInfo& o : world->objects())
       if (!o.fixed) start.push_back(o);
@@ -86,6 +93,7 @@ TEST_SUITE("world.stack") {
     world->advanceTo(11.0);
     for (const ObjectInfo& o : settled)
       CHECK((world->object(o.name)->pose.translation() - o.pose.translation()).norm() < 5e-4);
+    CHECK(world->sleepingObjects().size() == (sleep ? 10u : 0u));
   }
 
   TEST_CASE("a tumbling block moves on Translation + Ball as on Simbody's Free mobilizer") {
@@ -96,6 +104,7 @@ TEST_SUITE("world.stack") {
       WorldSpec spec;
       spec.floor = false;
       spec.simulation.freeObjectMobilizer = mobilizer;
+      spec.simulation.sleep = false;  // thrown and in the air anyway
       ObjectSpec block = box("brick", {0.2, 0.1, 0.05}, {0, 0, 1}, false, 1.5);
       block.info.pose.linear() =
           Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
