@@ -12,8 +12,8 @@
 // Rounds alternate A, B, C, D, E; the medians are reported.
 // Usage: world_bench [rounds] [seconds] [free-objects (that part only)
 //        | blocks-yaml [free | tb | awake] (configs/world/blocks.yaml alone, for a profiler;
-//          `free` / `tb`: its blocks on a Free / a Translation and a Ball mobilizer whatever sleeping
-//          would choose; `awake`: sleeping off)]
+//          `free` / `tb`: its blocks on a Free / a Translation and a Ball mobilizer whatever
+//          sleeping would choose; `awake`: sleeping off)]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -121,9 +121,9 @@ double threadCpuSeconds() {
 /// Simulated seconds per wall second and per CPU second of this thread (on a loaded machine
 /// the second is what a free core would give).
 /// The shipped blocks world (configs/world/blocks.yaml) when count < 0.
-std::pair<double, double> runBlocks(
-    int count, double seconds,
-    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::Automatic, bool sleep = true) {
+std::pair<double, double> runBlocks(int count, double seconds,
+                                    FreeObjectMobilizer mobilizer = FreeObjectMobilizer::Automatic,
+                                    bool sleep = true) {
   const std::string scene = std::string(RELACT_ROBOTS_DIR) + "/../world/blocks.yaml";
   WorldSpec spec =
       count >= 0 ? blocksSpec(count) : parseWorldSpec(YAML::LoadFile(scene)["world"], scene);
@@ -269,9 +269,10 @@ int main(int argc, char** argv) {
   const double seconds = argc > 2 ? std::atof(argv[2]) : 5.0;
   if (argc > 3 && std::string(argv[3]) == "blocks-yaml") {  // the shipped scene alone (profiling)
     const std::string variant = argc > 4 ? argv[4] : "";
-    const FreeObjectMobilizer mobilizer = variant == "free"  ? FreeObjectMobilizer::Free
-                                          : variant == "tb" ? FreeObjectMobilizer::TranslationAndBall
-                                                            : FreeObjectMobilizer::Automatic;
+    const FreeObjectMobilizer mobilizer = variant == "free" ? FreeObjectMobilizer::Free
+                                          : variant == "tb"
+                                              ? FreeObjectMobilizer::TranslationAndBall
+                                              : FreeObjectMobilizer::Automatic;
     const bool sleep = variant != "awake";
     for (int r = 0; r < rounds; ++r)
       std::printf("blocks.yaml: %.1f x (CPU)\n", runBlocks(-1, seconds, mobilizer, sleep).second);

@@ -135,8 +135,8 @@ void ContactForce::applyPair(int pairIndex, const SimTK::Transform& shapePose,
 
 bool ContactForce::groupIsStatic(const ContactGroup& group) const {
   auto still = [this](SimTK::MobilizedBodyIndex b) {
-    return b == SimTK::GroundIndex || (b < static_cast<int>(data_.bodyAsleep.size()) &&
-                                       data_.bodyAsleep[b]);
+    return b == SimTK::GroundIndex ||
+           (b < static_cast<int>(data_.bodyAsleep.size()) && data_.bodyAsleep[b]);
   };
   return still(group.body) && still(data_.shapes[group.shape].body);
 }

@@ -77,7 +77,7 @@ struct ContactData {
   /// both asleep or fixed is not evaluated: nothing there moves, and a locked body ignores its
   /// forces. Its touches, which stay as they were, are kept in staticTouches.
   std::vector<char> bodyAsleep;
-  int sleepVersion = 0;  ///< changes with bodyAsleep
+  int sleepVersion = 0;                             ///< changes with bodyAsleep
   mutable std::vector<ContactTouch> staticTouches;  ///< of the groups not evaluated
 };
 
@@ -119,7 +119,7 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
 
   mutable std::vector<SimTK::Transform> bodyPoses_;  ///< by MobilizedBodyIndex, per evaluation
   mutable std::vector<SimTK::SpatialVec> bodyVelocities_;  ///< ground frame, per evaluation
-  mutable int sleepVersion_ = -1;  ///< data_.sleepVersion of the lists below
+  mutable int sleepVersion_ = -1;          ///< data_.sleepVersion of the lists below
   mutable std::vector<int> activeGroups_;  ///< groups with a side that can move
   mutable std::vector<SimTK::MobilizedBodyIndex> awakeBodies_;  ///< of data_.bodies
 };

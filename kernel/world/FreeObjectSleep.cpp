@@ -6,9 +6,8 @@ namespace relact::internal {
 
 void FreeObjectSleep::setUp(const SleepSettings& settings, double step,
                             const std::vector<SimTK::MobilizedBody>& bodies,
-                            const std::vector<SimTK::MobilizedBody>& carriers,
-                            ContactData& contact, SimTK::Force::Gravity& gravity,
-                            const SimTK::State& state) {
+                            const std::vector<SimTK::MobilizedBody>& carriers, ContactData& contact,
+                            SimTK::Force::Gravity& gravity, const SimTK::State& state) {
   settings_ = settings;
   restStepsNeeded_ = std::max(1LL, std::llround(settings.restTime / step));
   bodies_ = bodies;

@@ -84,10 +84,10 @@ TEST_SUITE("world.dynamics") {
       SimTK::Force::Gravity gravity(forces, matter, SimTK::Vec3(0, 0, -9.81));
       const SimbodyRobot robot =
           addRobotToSimbody(matter, forces, description, Eigen::Isometry3d::Identity());
-      SimTK::MobilizedBody::Free(matter.updGround(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
-                                 SimTK::Body::Rigid(SimTK::MassProperties(0.1, SimTK::Vec3(0),
-                                                                          SimTK::Inertia(1e-4))),
-                                 SimTK::Transform());
+      SimTK::MobilizedBody::Free(
+          matter.updGround(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
+          SimTK::Body::Rigid(SimTK::MassProperties(0.1, SimTK::Vec3(0), SimTK::Inertia(1e-4))),
+          SimTK::Transform());
       const int dof = static_cast<int>(robot.coordinates.size());
       JointDriverData data;
       data.lower = Eigen::VectorXd::Constant(dof, -10);
@@ -110,7 +110,8 @@ TEST_SUITE("world.dynamics") {
       for (int i = 0; i < dof; ++i) {
         const int u = robot.uIndex(state, i);
         const double q = robot.coordinates[i].getOneQ(state, robot.mobility[i]);
-        a[u] = data.spec.kp * (data.qRef[i] - q) + data.spec.kd * (data.qdotRef[i] - state.getU()[u]);
+        a[u] =
+            data.spec.kp * (data.qRef[i] - q) + data.spec.kd * (data.qdotRef[i] - state.getU()[u]);
       }
       matter.multiplyByM(state, a, Ma);
       matter.multiplyBySystemJacobianTranspose(state, gravity.getBodyForces(state), g);

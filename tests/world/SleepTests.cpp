@@ -63,10 +63,12 @@ TEST_SUITE("world.sleep") {
     // Readers see the same contacts as before it slept: each block on the one below.
     CHECK(world->contacts().size() == contactsBefore.size());
     for (int level = 1; level < 4; ++level) {
-      const std::string below = "b" + std::to_string(level - 1), above = "b" + std::to_string(level);
+      const std::string below = "b" + std::to_string(level - 1),
+                        above = "b" + std::to_string(level);
       bool touching = false;
       for (const ContactInfo& c : world->contacts())
-        touching |= (c.bodyA == below && c.bodyB == above) || (c.bodyA == above && c.bodyB == below);
+        touching |=
+            (c.bodyA == below && c.bodyB == above) || (c.bodyA == above && c.bodyB == below);
       CHECK_MESSAGE(touching, above << " on " << below);
     }
   }
@@ -83,7 +85,8 @@ TEST_SUITE("world.sleep") {
 
   TEST_CASE("a falling block wakes the sleeping block it lands on") {
     WorldSpec spec = towerOnTable(3);
-    spec.objects.push_back(box("dropped", Eigen::Vector3d::Constant(kEdge), {0.3, 0, 0.0505}, false));
+    spec.objects.push_back(
+        box("dropped", Eigen::Vector3d::Constant(kEdge), {0.3, 0, 0.0505}, false));
     auto world = SimWorld::create(spec);
     world->advanceTo(1.0);
     REQUIRE(asleep(*world, "b2"));
@@ -145,7 +148,8 @@ TEST_SUITE("world.sleep") {
     KinematicData data = model.createData();
     model.forwardKinematics(hit, data);
     const Eigen::Vector3d target = model.framePose(data, model.frameId("link7")).translation();
-    spec.objects.push_back(box("shelf", {0.1, 0.1, 0.02}, target - Eigen::Vector3d(0, 0, 0.036), true));
+    spec.objects.push_back(
+        box("shelf", {0.1, 0.1, 0.02}, target - Eigen::Vector3d(0, 0, 0.036), true));
     spec.objects.push_back(box("block", Eigen::Vector3d::Constant(kEdge), target, false));
     auto world = SimWorld::create(spec);
     world->advanceTo(1.0);

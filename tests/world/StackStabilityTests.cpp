@@ -52,8 +52,12 @@ TEST_SUITE("world.stack") {
   TEST_CASE("a tower of ten blocks stands for ten seconds while the arm moves beside it") {
     // Awake all the time (the contact itself holds the tower), and with sleeping as shipped.
     bool sleep = false;
-    SUBCASE("sleeping off") { sleep = false; }
-    SUBCASE("sleeping on") { sleep = true; }
+    SUBCASE("sleeping off") {
+      sleep = false;
+    }
+    SUBCASE("sleeping on") {
+      sleep = true;
+    }
     CAPTURE(sleep);
     WorldSpec spec = towerWorld(10);
     spec.simulation.sleep = sleep;
