@@ -4,11 +4,15 @@
 // keys and buckets, so a lookup is a multiply and (mostly) one cache line, not a division by a
 // prime and a walk over heap nodes as in std::unordered_map; erasing shifts the entries after
 // it back, so there are no tombstones. Bucket pointers stay valid until the next tryEmplace or
-// erase.
+// erase. The home of a key is its hash scaled to the capacity (multiply and shift), so the
+// capacity need not be a power of two: a table reserved for a fact file is 5/4 of its keys, not
+// up to 5/2 (at 2 * 10^6 keys, 60 MB instead of 100 MB, every page of it touched).
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "relational/Prefetch.h"
 #include "relational/SlotBucket.h"
 #include "relational/SymbolTable.h"
 
@@ -37,9 +41,8 @@ class BucketIndex {
   /// The bucket of `key`, and whether it is new (then empty).
   std::pair<SlotBucket*, bool> tryEmplace(const BucketKey& key) {
     if ((size_ + 1) * 5 > entries_.size() * 4) grow();  // at most 4/5 full
-    std::size_t mask = entries_.size() - 1;
-    std::size_t i = hashOf(key) & mask;
-    for (; entries_[i].used(); i = (i + 1) & mask)
+    std::size_t i = homeOf(key);
+    for (; entries_[i].used(); i = next(i))
       if (entries_[i].key == key) return {&entries_[i].bucket, false};
     entries_[i].key = key;
     ++size_;
@@ -48,12 +51,10 @@ class BucketIndex {
   void erase(const BucketKey& key) {
     std::size_t i = indexOf(key);
     if (i == kMissing) return;
-    std::size_t mask = entries_.size() - 1;
     entries_[i] = Entry{};
     // Backward shift: an entry after the hole moves into it unless its home lies after the hole.
-    for (std::size_t j = (i + 1) & mask; entries_[j].used(); j = (j + 1) & mask) {
-      std::size_t home = hashOf(entries_[j].key) & mask;
-      if (((j - home) & mask) >= ((j - i) & mask)) {
+    for (std::size_t j = next(i); entries_[j].used(); j = next(j)) {
+      if (distance(homeOf(entries_[j].key), j) >= distance(i, j)) {
         entries_[i] = std::move(entries_[j]);
         entries_[j] = Entry{};
         i = j;
@@ -62,16 +63,22 @@ class BucketIndex {
     --size_;
   }
   std::size_t size() const { return size_; }
+  /// Starts loading the entry where a lookup of `key` begins (a hint; the table may still grow).
+  void prefetch(const BucketKey& key) const {
+    if (!entries_.empty()) prefetchLine(&entries_[homeOf(key)]);
+  }
   /// Room for `entries` keys without growing: a bulk load then never holds the old and the new
   /// table at once (at 2 * 10^5 buckets that was a third of the peak).
   void reserve(std::size_t entries) {
-    std::size_t capacity = entries_.empty() ? 16 : entries_.size();
-    while (entries * 5 > capacity * 4) capacity *= 2;
-    if (capacity != entries_.size()) rehash(capacity);
+    if (entries * 5 <= entries_.size() * 4) return;
+    // Geometric still, so that many small reserves do not rehash for each.
+    rehash(std::max({kMinCapacity, entries + entries / 4 + 1, 2 * entries_.size()}));
   }
+  std::size_t capacity() const { return entries_.size(); }
 
  private:
   static constexpr std::size_t kMissing = ~std::size_t{0};
+  static constexpr std::size_t kMinCapacity = 16;
   struct Entry {
     BucketKey key{kNoSymbol, 0, 0};
     SlotBucket bucket;
@@ -89,22 +96,29 @@ class BucketIndex {
     h *= 0xc4ceb9fe1a85ec53ull;
     return h ^ (h >> 33);
   }
+  /// The hash's high half scaled to [0, capacity): any capacity, no division.
+  std::size_t homeOf(const BucketKey& key) const {
+    return static_cast<std::size_t>((hashOf(key) >> 32) * entries_.size() >> 32);
+  }
+  std::size_t next(std::size_t i) const { return i + 1 == entries_.size() ? 0 : i + 1; }
+  /// Steps of linear probing from `from` to `to`, across the wrap.
+  std::size_t distance(std::size_t from, std::size_t to) const {
+    return to >= from ? to - from : to + entries_.size() - from;
+  }
   std::size_t indexOf(const BucketKey& key) const {
     if (entries_.empty()) return kMissing;
-    std::size_t mask = entries_.size() - 1;
-    for (std::size_t i = hashOf(key) & mask; entries_[i].used(); i = (i + 1) & mask)
+    for (std::size_t i = homeOf(key); entries_[i].used(); i = next(i))
       if (entries_[i].key == key) return i;
     return kMissing;
   }
-  void grow() { rehash(entries_.empty() ? 16 : entries_.size() * 2); }
+  void grow() { rehash(entries_.empty() ? kMinCapacity : entries_.size() * 2); }
   void rehash(std::size_t capacity) {
     Entries old = std::move(entries_);
     entries_ = Entries(capacity);
-    std::size_t mask = entries_.size() - 1;
     for (Entry& entry : old) {
       if (!entry.used()) continue;
-      std::size_t i = hashOf(entry.key) & mask;
-      while (entries_[i].used()) i = (i + 1) & mask;
+      std::size_t i = homeOf(entry.key);
+      while (entries_[i].used()) i = next(i);
       entries_[i] = std::move(entry);
     }
   }

@@ -23,10 +23,6 @@ RelationalState::RelationalState()
       tuples_(SlotTuple{&slots_}),
       identity_(nextIdentity++) {}
 
-BucketKey RelationalState::keyOf(IdSpan tuple, std::uint32_t position) {
-  return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
-}
-
 const RelationalState::Bucket* RelationalState::bucket(SymbolId predicate, std::uint32_t arity,
                                                        std::uint32_t position,
                                                        SymbolId symbol) const {
@@ -147,6 +143,13 @@ bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optiona
   if (journaling_) journal_.entries.push_back({ChangeOp::Add, slot, s.arity, s.seq});
   recordAdd(slot);
   return true;
+}
+
+void RelationalState::reserveFacts(std::size_t facts) {
+  tuples_.reserve(facts);
+  // Geometric still, so that many small files do not reallocate for each.
+  if (changes_.capacity() < changes_.size() + facts)
+    changes_.reserve(std::max(changes_.size() + facts, 2 * changes_.capacity()));
 }
 
 RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {

@@ -104,6 +104,12 @@ class RelationalState {
   SlotId findSlot(IdSpan tuple) const { return tuples_.find(tuple); }
   /// A hint that `tuple` will be looked up or added soon: the lookup's memory is loaded now.
   void prefetch(IdSpan tuple) const { tuples_.prefetch(tuple); }
+  /// prefetch(), and the index entries an add or remove of `tuple` updates.
+  void prefetchChange(IdSpan tuple) const {
+    tuples_.prefetch(tuple);
+    for (std::uint32_t position = 0; position < tuple.size; ++position)
+      buckets_.prefetch(keyOf(tuple, position));
+  }
   IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data, slots_[slot].arity}; }
   std::uint64_t seqOf(SlotId slot) const { return slots_[slot].seq; }
   /// The fact in `slot`, built on first request. Valid until that fact is removed.
@@ -125,6 +131,9 @@ class RelationalState {
   /// A hint before adding many facts: about `buckets` new index buckets will be made (a new
   /// symbol makes one), so the index is sized once instead of growing step by step.
   void reserveBuckets(std::size_t buckets) { buckets_.reserve(buckets_.size() + buckets); }
+  /// A hint before adding about `facts` new facts: the tuple table and the change events are
+  /// sized once (each doubling would touch fresh memory, copy and free the old block).
+  void reserveFacts(std::size_t facts);
   /// Live slots in the order their facts were added.
   std::vector<SlotId> slotsInOrder() const;
   /// The journal records structural changes (tuples added or removed) while enabled.
@@ -161,7 +170,9 @@ class RelationalState {
     std::uint32_t arity;     // Remove: of the removed tuple
     std::uint32_t snapshot;  // index in snapshots_ (the fact as it was then), or kNone
   };
-  static BucketKey keyOf(IdSpan tuple, std::uint32_t position);
+  static BucketKey keyOf(IdSpan tuple, std::uint32_t position) {
+    return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
+  }
   /// Converts a tuple of texts to ids without interning; false if a symbol is unknown.
   bool lookupIds(const std::vector<std::string>& tuple, std::vector<SymbolId>& ids) const;
   bool insert(IdSpan tuple, relact::Params&& params, std::optional<double> value);

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "relational/HugePageAllocator.h"
 #include "relational/StableArray.h"
 
 namespace relact::internal {
@@ -31,15 +32,21 @@ class SymbolTable {
   // node map's allocations and pointer chasing were a quarter of loading it).
   struct Cell {
     SymbolId id = kNoSymbol;  // kNoSymbol: empty
-    std::uint32_t tag = 0;    // the hash's high half: most mismatches skip the string compare
+    // The hash's high half. It also gives the cell's home (its top bits), so growing places
+    // the cells without reading a name: at 10^6 symbols each name read was a cache miss.
+    std::uint32_t tag = 0;
   };
+  static std::uint32_t tagOf(std::uint64_t hash) { return static_cast<std::uint32_t>(hash >> 32); }
+  std::size_t homeOf(std::uint32_t tag) const {
+    return static_cast<std::size_t>(std::uint64_t{tag} * cells_.size() >> 32);
+  }
   static std::uint64_t hashOf(std::string_view text);
   /// The cell holding `text`, or the empty cell where it would go. cells_ must not be empty.
-  std::size_t probe(std::string_view text, std::uint64_t hash) const;
+  std::size_t probe(std::string_view text, std::uint32_t tag) const;
   void grow();
 
-  StableArray<std::string> names_;  // the strings stay in place
-  std::vector<Cell> cells_;         // size a power of two
+  StableArray<std::string> names_;                    // the strings stay in place
+  std::vector<Cell, HugePageAllocator<Cell>> cells_;  // size a power of two
 };
 
 }  // namespace relact::internal

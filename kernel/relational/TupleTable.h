@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "relational/HugePageAllocator.h"
+#include "relational/Prefetch.h"
 #include "relational/SymbolTable.h"
 
 namespace relact::internal {
@@ -55,12 +56,7 @@ class TupleTable {
   /// Starts loading the cell where a lookup of `tuple` begins (a hint; the table may still grow).
   void prefetch(IdSpan tuple) const {
     if (cells_.empty()) return;
-    const Cell* cell = &cells_[tagOf(hashTuple(tuple)) & (cells_.size() - 1)];
-#if defined(__x86_64__)
-    asm volatile("prefetcht0 %0" : : "m"(*cell));  // GCC 12 drops this __builtin_prefetch
-#else
-    __builtin_prefetch(cell);
-#endif
+    prefetchLine(&cells_[tagOf(hashTuple(tuple)) & (cells_.size() - 1)]);
   }
   /// Adds `slot`, whose tuple must not be present yet.
   void insert(std::uint32_t slot) {
@@ -86,6 +82,15 @@ class TupleTable {
     }
   }
   std::size_t size() const { return size_; }
+  /// Room for `more` tuples without growing: a bulk load rehashes once, into a table half as
+  /// large as growing step by step would end at.
+  void reserve(std::size_t more) {
+    if ((used_ + more) * 2 <= cells_.size()) return;
+    std::size_t capacity = 16;
+    while (capacity < (size_ + more) * 2) capacity *= 2;
+    rehash(capacity);
+  }
+  std::size_t capacity() const { return cells_.size(); }
 
  private:
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
@@ -109,6 +114,9 @@ class TupleTable {
     // Rehash into a table at least four times the live size; erased cells are dropped.
     std::size_t capacity = 16;
     while (capacity < (size_ + 1) * 4) capacity *= 2;
+    rehash(capacity);
+  }
+  void rehash(std::size_t capacity) {
     std::vector<Cell, HugePageAllocator<Cell>> old = std::move(cells_);
     cells_.assign(capacity, Cell{kEmpty, 0});
     used_ = 0;

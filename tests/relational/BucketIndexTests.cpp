@@ -9,11 +9,13 @@
 
 using namespace relact::internal;
 
-TEST_CASE("the bucket index agrees with std::map under random inserts and erases") {
-  // Few distinct keys and many operations, so probe runs collide, wrap and get shifted back.
-  std::mt19937 random(7);
+namespace {
+
+/// Random inserts and erases on `index`, checked against std::map. Few distinct keys and many
+/// operations, so probe runs collide, wrap and get shifted back.
+void checkAgainstMap(BucketIndex& index, unsigned seed) {
+  std::mt19937 random(seed);
   auto draw = [&](std::uint32_t n) { return static_cast<std::uint32_t>(random() % n); };
-  BucketIndex index;
   std::map<std::tuple<SymbolId, SymbolId, std::uint32_t>, std::uint32_t> reference;
   for (int step = 0; step < 20000; ++step) {
     BucketKey key{draw(5), draw(40), draw(3)};
@@ -30,14 +32,33 @@ TEST_CASE("the bucket index agrees with std::map under random inserts and erases
     if (step % 1000 == 0 || step == 19999) {
       REQUIRE(index.size() == reference.size());
       for (const auto& [k, last] : reference) {
-        const SlotBucket* bucket =
-            index.find({std::get<0>(k), std::get<1>(k), std::get<2>(k)});
+        const SlotBucket* bucket = index.find({std::get<0>(k), std::get<1>(k), std::get<2>(k)});
         REQUIRE(bucket);
         CHECK(bucket->back() == last);
       }
     }
   }
   CHECK(index.find({99, 0, 0}) == nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("the bucket index agrees with std::map under random inserts and erases") {
+  BucketIndex index;
+  checkAgainstMap(index, 7);
+}
+
+TEST_CASE("a bucket index reserved to a capacity that is no power of two stays correct") {
+  // A fact file reserves 5/4 of its keys; probe runs then wrap at an odd capacity.
+  BucketIndex index;
+  index.reserve(400);
+  CHECK(index.capacity() == 501);
+  checkAgainstMap(index, 13);
+  BucketIndex small;
+  small.reserve(37);
+  CHECK(small.capacity() == 47);
+  checkAgainstMap(small, 17);  // grows past its reserve, doubling the odd capacity
+  CHECK(small.capacity() % 47 == 0);
 }
 
 TEST_CASE("a slot bucket agrees with std::vector across its inline and heap forms") {
@@ -58,7 +79,8 @@ TEST_CASE("a slot bucket agrees with std::vector across its inline and heap form
       reference.pop_back();
     }
     REQUIRE(bucket.size() == reference.size());
-    if (step % 97 == 0) CHECK(std::vector<std::uint32_t>(bucket.begin(), bucket.end()) == reference);
+    if (step % 97 == 0)
+      CHECK(std::vector<std::uint32_t>(bucket.begin(), bucket.end()) == reference);
   }
   SlotBucket moved = std::move(bucket);
   CHECK(bucket.empty());

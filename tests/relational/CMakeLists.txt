@@ -7,6 +7,7 @@ add_executable(relational_tests
   RuleParserTests.cpp
   DocExampleTests.cpp
   BucketIndexTests.cpp
+  SymbolTableTests.cpp
   FactFileLoaderTests.cpp
   YamlFactListTests.cpp)
 target_link_libraries(relational_tests PRIVATE relact::relational doctest::doctest)

@@ -64,3 +64,33 @@ TEST_CASE("applyFactFile names a file it cannot read") {
   CHECK_THROWS_WITH_AS(applyFactFile(state, "/nonexistent/facts.txt"),
                        doctest::Contains("cannot open the file"), InputError);
 }
+
+TEST_CASE("a fact text whose index hint is short still gives the state apply gives") {
+  // The loader sizes the index from the new symbols it sees at each position. Symbols the state
+  // already has, and a symbol under several predicates at one position, are not counted: the
+  // index must grow past the hint and stay exact.
+  RelationalState direct, reference;
+  std::string text;
+  for (int i = 0; i < 3000; ++i) {
+    std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    text += "(p " + a + " " + b + ") (q " + a + " " + b + ") (r " + b + " " + a + ")\n";
+  }
+  const std::string first = "(p a0 b0) (s a1 a2 a3 a4 a5 a6 a7 a8 a9 a10)\n";
+  applyFactText(direct, first, "first.facts");
+  for (const Fact& fact : parseFacts(first, "first.facts")) reference.apply(fact);
+  CHECK(applyFactText(direct, text, "many.facts") == 9000 - 1);  // (p a0 b0) was there
+  for (const Fact& fact : parseFacts(text, "many.facts")) reference.apply(fact);
+  CHECK(contents(direct) == contents(reference));
+  CHECK(direct.size() == 9001);
+  // Every index bucket answers as the reference's does.
+  const std::vector<std::vector<std::string>> patterns{
+      {"q", "a17", "?Y"},
+      {"r", "?X", "a2999"},
+      {"p", "?X", "b5"},
+      {"s", "?A", "a2", "?B", "?C", "?D", "?E", "?F", "?G", "?H", "a10"}};
+  for (const auto& pattern : patterns) {
+    CHECK(direct.query(pattern).size() == 1);
+    CHECK(direct.query(pattern).size() == reference.query(pattern).size());
+  }
+  CHECK(direct.takeChanges().size() == reference.takeChanges().size());
+}
