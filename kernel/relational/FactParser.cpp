@@ -13,13 +13,25 @@ namespace relact::internal {
 
 namespace {
 
+// The character classes as a table: a large fact file is mostly symbols, and std::isspace and
+// a search of the delimiter list per character were a fifth of loading one.
+struct CharClasses {
+  bool space[256] = {};
+  bool symbol[256] = {};
+  constexpr CharClasses() {
+    for (unsigned char c : std::string_view(" \t\n\v\f\r")) space[c] = true;  // std::isspace, "C"
+    for (int c = 1; c < 256; ++c) symbol[c] = !space[c];
+    for (unsigned char c : std::string_view("(){}[]=,!\"'")) symbol[c] = false;
+  }
+};
+constexpr CharClasses kCharClasses;
+
 bool isSpace(char c) {
-  return std::isspace(static_cast<unsigned char>(c)) != 0;
+  return kCharClasses.space[static_cast<unsigned char>(c)];
 }
 
 bool isSymbolChar(char c) {
-  static constexpr std::string_view kNonSymbolChars = "(){}[]=,!\"'";
-  return !isSpace(c) && c != '\0' && kNonSymbolChars.find(c) == std::string_view::npos;
+  return kCharClasses.symbol[static_cast<unsigned char>(c)];
 }
 
 }  // namespace
@@ -69,7 +81,8 @@ void FactParser::expect(char c, std::string_view context) {
 
 std::string_view FactParser::readSymbol() {
   std::size_t start = pos_;
-  while (!atEnd() && isSymbolChar(text_[pos_])) advance();
+  // No symbol character is a newline, so the line does not change.
+  while (pos_ < text_.size() && isSymbolChar(text_[pos_])) ++pos_;
   return text_.substr(start, pos_ - start);
 }
 

@@ -377,8 +377,11 @@ std::vector<RelationalState::SlotId> RelationalState::slotsInOrder() const {
   live.reserve(size());
   for (SlotId slot = 0; slot < slots_.size(); ++slot)
     if (slots_[slot].seq != 0) live.push_back(slot);
-  std::sort(live.begin(), live.end(),
-            [&](SlotId a, SlotId b) { return slots_[a].seq < slots_[b].seq; });
+  // Slots are taken in order until one is freed and reused: a state that only grew (a loaded
+  // file) is in order already, and checking is one pass instead of a sort.
+  auto earlier = [&](SlotId a, SlotId b) { return slots_[a].seq < slots_[b].seq; };
+  if (!std::is_sorted(live.begin(), live.end(), earlier))
+    std::sort(live.begin(), live.end(), earlier);
   return live;
 }
 

@@ -104,6 +104,16 @@ TEST_CASE("symbols may hold any character except white space and the syntax char
   CHECK(!isSymbol(""));
 }
 
+TEST_CASE("every white space character separates symbols, and UTF-8 letters are symbol text") {
+  Fact fact = parseFact("(at\tK\xc3\xbc" "che\vrobot\fx\ry  z)");
+  CHECK(fact.symbols == std::vector<std::string>{"at", "K\xc3\xbc" "che", "robot", "x", "y", "z"});
+  std::vector<Fact> facts = parseFacts("(a b)\n\t(c d)\n", "f.facts");
+  REQUIRE(facts.size() == 2);
+  CHECK(facts[1].symbols == std::vector<std::string>{"c", "d"});
+  CHECK_THROWS_WITH_AS(parseFacts("(a b)\n (c(d)\n", "f.facts"), doctest::Contains("f.facts:2:"),
+                       InputError);
+}
+
 TEST_CASE("a malformed fact is an error naming the text and the column") {
   InputError open = errorOf("(conv KOMO");
   CHECK(open.column() == 10);
