@@ -48,7 +48,7 @@ bool RelationalState::lookupIds(const std::vector<std::string>& tuple,
 RelationalState::~RelationalState() {
   for (std::size_t slot = 0; slot < slots_.size(); ++slot) {
     delete slots_[slot].fact.load(std::memory_order_relaxed);
-    if (slots_[slot].data != slots_[slot].inlineData) delete[] slots_[slot].data;
+    if (slots_[slot].arity > kInlineArity) delete[] slots_[slot].heapData();
   }
 }
 
@@ -77,7 +77,7 @@ Fact RelationalState::buildFact(SlotId slot) const {
   if (const Fact* built = s.fact.load(std::memory_order_acquire)) return *built;
   Fact fact;
   fact.symbols.reserve(s.arity);
-  for (std::uint32_t i = 0; i < s.arity; ++i) fact.symbols.push_back(symbols_->name(s.data[i]));
+  for (std::uint32_t i = 0; i < s.arity; ++i) fact.symbols.push_back(symbols_->name(s.data()[i]));
   return fact;
 }
 
@@ -164,8 +164,11 @@ RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {
   }
   Slot& s = slots_[slot];
   s.arity = tuple.size;
-  s.data = tuple.size <= kInlineArity ? s.inlineData : new SymbolId[2 * tuple.size];
-  std::copy(tuple.begin(), tuple.end(), s.data);
+  if (tuple.size > kInlineArity) {
+    SymbolId* block = new SymbolId[2 * tuple.size];
+    std::memcpy(s.inlineData, &block, sizeof block);
+  }
+  std::copy(tuple.begin(), tuple.end(), s.data());
   s.seq = nextSeq_++;
   return slot;
 }
@@ -173,8 +176,7 @@ RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {
 void RelationalState::releaseSlot(SlotId slot) {
   Slot& s = slots_[slot];
   delete s.fact.exchange(nullptr, std::memory_order_relaxed);
-  if (s.data != s.inlineData) delete[] s.data;
-  s.data = nullptr;
+  if (s.arity > kInlineArity) delete[] s.heapData();
   s.seq = 0;
   s.arity = 0;
   freeSlots_.push_back(slot);
@@ -182,10 +184,10 @@ void RelationalState::releaseSlot(SlotId slot) {
 
 void RelationalState::link(SlotId slot) {
   Slot& s = slots_[slot];
-  IdSpan tuple{s.data, s.arity};
+  IdSpan tuple{s.data(), s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
     auto [bucket, isNew] = buckets_.tryEmplace(keyOf(tuple, position));
-    s.data[s.arity + position] = static_cast<SymbolId>(bucket->size());
+    s.data()[s.arity + position] = static_cast<SymbolId>(bucket->size());
     bucket->push_back(slot);
     if (isNew && position == 0) {
       auto& predicates = predicatesByArity_[s.arity];
@@ -197,14 +199,14 @@ void RelationalState::link(SlotId slot) {
 
 void RelationalState::unlink(SlotId slot) {
   Slot& s = slots_[slot];
-  IdSpan tuple{s.data, s.arity};
+  IdSpan tuple{s.data(), s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
     BucketKey key = keyOf(tuple, position);
     Bucket& b = *buckets_.find(key);
-    SymbolId index = s.data[s.arity + position];
+    SymbolId index = s.data()[s.arity + position];
     SlotId moved = b.back();
     b[index] = moved;
-    slots_[moved].data[slots_[moved].arity + position] = index;
+    slots_[moved].data()[slots_[moved].arity + position] = index;
     b.pop_back();
     if (b.empty()) buckets_.erase(key);
   }
@@ -265,7 +267,7 @@ void RelationalState::snapshotPending(SlotId slot) {
     change.slot = static_cast<std::uint32_t>(removedIds_.size());
     change.arity = s.arity;
     change.snapshot = kIdsCopied;
-    removedIds_.insert(removedIds_.end(), s.data, s.data + s.arity);
+    removedIds_.insert(removedIds_.end(), s.data(), s.data() + s.arity);
   }
   s.pendingAdd = kNone;
 }
@@ -299,7 +301,7 @@ std::vector<const Fact*> RelationalState::query(const FactPattern& pattern) cons
     if (ids[i] == kNoSymbol) return found;
   }
   forEachCandidate(ids.data(), arity, [&](SlotId slot) {
-    const SymbolId* tuple = slots_[slot].data;
+    const SymbolId* tuple = slots_[slot].data();
     for (std::uint32_t i = 0; i < arity; ++i)
       if (tuple[i] != tuple[pattern.firstPlaceOf(i)]) return true;
     const Fact& fact = factOf(slot);
@@ -362,7 +364,7 @@ std::vector<StateChange> RelationalState::takeChanges() {
       if (hasExtras(change.slot))
         out.push_back({change.op, buildFact(change.slot)});
       else
-        out.push_back({change.op, {batch, batch->add(s.data, s.arity)}});
+        out.push_back({change.op, {batch, batch->add(s.data(), s.arity)}});
     }
   }
   changes_.clear();

@@ -13,6 +13,7 @@
 // lazily built Fact of a slot, which is published with an atomic compare-and-swap.
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -110,7 +111,7 @@ class RelationalState {
     for (std::uint32_t position = 0; position < tuple.size; ++position)
       buckets_.prefetch(keyOf(tuple, position));
   }
-  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data, slots_[slot].arity}; }
+  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data(), slots_[slot].arity}; }
   std::uint64_t seqOf(SlotId slot) const { return slots_[slot].seq; }
   /// The fact in `slot`, built on first request. Valid until that fact is removed.
   const Fact& factOf(SlotId slot) const;
@@ -150,8 +151,18 @@ class RelationalState {
  private:
   static constexpr std::uint32_t kInlineArity = 3;
   struct Slot {
-    SymbolId* data = nullptr;  // arity ids, then arity positions in their buckets
-    std::uint64_t seq = 0;     // 0: a free slot
+    /// arity ids, then arity positions in their buckets: inline up to kInlineArity, else a heap
+    /// block whose pointer the inline words hold (48 bytes a slot, not 56 with a pointer).
+    SymbolId* data() { return arity <= kInlineArity ? inlineData : heapData(); }
+    const SymbolId* data() const {
+      return arity <= kInlineArity ? inlineData : heapData();
+    }
+    SymbolId* heapData() const {
+      SymbolId* block;
+      std::memcpy(&block, inlineData, sizeof block);
+      return block;
+    }
+    std::uint64_t seq = 0;  // 0: a free slot
     std::uint32_t arity = 0;
     std::uint32_t pendingAdd = 0xffffffffu;  // its change event still to copy the fact from here
     // Owned; null until asked for, unless the fact has parameters or a value (then it holds
@@ -159,6 +170,7 @@ class RelationalState {
     mutable std::atomic<Fact*> fact{nullptr};
     SymbolId inlineData[2 * kInlineArity];  // data for arity <= kInlineArity
   };
+  static_assert(sizeof(Slot) == 48, "a slot is 48 bytes: a file of 10^6 facts has 10^6 of them");
   static constexpr std::uint32_t kNone = 0xffffffffu;
   // A change event, materialised lazily: an Add copies the tuple from its slot in takeChanges(),
   // unless the fact changes first (then a snapshot is taken); a Remove keeps the removed tuple's
@@ -192,7 +204,7 @@ class RelationalState {
     const StableArray<Slot>* slots;
     IdSpan operator()(SlotId slot) const {
       const Slot& s = (*slots)[slot];
-      return {s.data, s.arity};
+      return {s.data(), s.arity};
     }
   };
 
@@ -237,7 +249,7 @@ void RelationalState::forEachCandidate(const SymbolId* ids, std::uint32_t arity,
     if (!anyBound) smallest = bucket(predicate, arity, 0, predicate);
     if (!smallest) return true;
     for (SlotId slot : *smallest) {
-      const SymbolId* tuple = slots_[slot].data;
+      const SymbolId* tuple = slots_[slot].data();
       bool match = true;
       for (std::uint32_t i = 1; i < arity && match; ++i)
         match = ids[i] == kNoSymbol || ids[i] == tuple[i];
