@@ -18,7 +18,7 @@ std::size_t SymbolTable::probe(std::string_view text, std::uint32_t tag) const {
 }
 
 void SymbolTable::grow() {
-  std::vector<Cell, HugePageAllocator<Cell>> old(cells_.empty() ? 64 : 2 * cells_.size());
+  std::vector<Cell> old(cells_.empty() ? 64 : 2 * cells_.size());
   cells_.swap(old);
   std::size_t mask = cells_.size() - 1;
   for (const Cell& cell : old) {

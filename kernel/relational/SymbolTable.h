@@ -6,7 +6,6 @@
 #include <string_view>
 #include <vector>
 
-#include "relational/HugePageAllocator.h"
 #include "relational/StableArray.h"
 
 namespace relact::internal {
@@ -46,7 +45,7 @@ class SymbolTable {
   void grow();
 
   StableArray<std::string> names_;                    // the strings stay in place
-  std::vector<Cell, HugePageAllocator<Cell>> cells_;  // size a power of two
+  std::vector<Cell> cells_;  // size a power of two
 };
 
 }  // namespace relact::internal
