@@ -111,7 +111,9 @@ class BucketIndex {
       if (entries_[i].key == key) return i;
     return kMissing;
   }
-  void grow() { rehash(entries_.empty() ? kMinCapacity : entries_.size() * 2); }
+  // By half, not double: a table reserved to 5/4 of a file's keys that rules then fill further
+  // would otherwise end up to twice their need (at 10^6 facts, 30 MB more than before the reserve).
+  void grow() { rehash(entries_.empty() ? kMinCapacity : entries_.size() + entries_.size() / 2); }
   void rehash(std::size_t capacity) {
     Entries old = std::move(entries_);
     entries_ = Entries(capacity);

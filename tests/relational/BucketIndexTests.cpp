@@ -57,8 +57,9 @@ TEST_CASE("a bucket index reserved to a capacity that is no power of two stays c
   BucketIndex small;
   small.reserve(37);
   CHECK(small.capacity() == 47);
-  checkAgainstMap(small, 17);  // grows past its reserve, doubling the odd capacity
-  CHECK(small.capacity() % 47 == 0);
+  checkAgainstMap(small, 17);  // grows past its reserve, by half each time
+  CHECK(small.capacity() > 47);
+  CHECK(small.capacity() * 4 >= small.size() * 5);
 }
 
 TEST_CASE("a slot bucket agrees with std::vector across its inline and heap forms") {
