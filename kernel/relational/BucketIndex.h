@@ -111,9 +111,15 @@ class BucketIndex {
       if (entries_[i].key == key) return i;
     return kMissing;
   }
-  // By half, not double: a table reserved to 5/4 of a file's keys that rules then fill further
-  // would otherwise end up to twice their need (at 10^6 facts, 30 MB more than before the reserve).
-  void grow() { rehash(entries_.empty() ? kMinCapacity : entries_.size() + entries_.size() / 2); }
+  // To the power of two at or above 1.5 times the capacity: a table grown from empty doubles; one
+  // reserved to 5/4 of a file's keys that rules then fill further does not end at twice that
+  // (join3 at 10^6: 30 MB more than without the reserve). Growing by 1.5 each time instead made
+  // more intermediate tables and cost a scenario of 10^5 facts 10 MB of peak.
+  void grow() {
+    std::size_t capacity = kMinCapacity;
+    while (capacity < entries_.size() + entries_.size() / 2) capacity *= 2;
+    rehash(capacity);
+  }
   void rehash(std::size_t capacity) {
     Entries old = std::move(entries_);
     entries_ = Entries(capacity);
