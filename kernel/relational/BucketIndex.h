@@ -111,13 +111,16 @@ class BucketIndex {
       if (entries_[i].key == key) return i;
     return kMissing;
   }
-  // To the power of two at or above 1.5 times the capacity: a table grown from empty doubles; one
-  // reserved to 5/4 of a file's keys that rules then fill further does not end at twice that
-  // (join3 at 10^6: 30 MB more than without the reserve). Growing by 1.5 each time instead made
-  // more intermediate tables and cost a scenario of 10^5 facts 10 MB of peak.
+  // A table grown from empty doubles, through powers of two. One reserved for a fact file (5/4
+  // of its keys, any size) grows by half: rules that then add a few keys more do not double it
+  // (join3 at 10^6: 30 MB more than without the reserve; rounding up to a power of two, 50 MB
+  // for negjoin). Growing every table by half cost a scenario of 10^5 facts 10 MB of peak in
+  // intermediate tables.
   void grow() {
-    std::size_t capacity = kMinCapacity;
-    while (capacity < entries_.size() + entries_.size() / 2) capacity *= 2;
+    std::size_t capacity = entries_.size();
+    if (capacity == 0) capacity = kMinCapacity;
+    else if ((capacity & (capacity - 1)) == 0) capacity *= 2;
+    else capacity += capacity / 2;
     rehash(capacity);
   }
   void rehash(std::size_t capacity) {

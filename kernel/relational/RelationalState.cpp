@@ -147,9 +147,12 @@ bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optiona
 
 void RelationalState::reserveFacts(std::size_t facts) {
   tuples_.reserve(facts);
-  // Geometric still, so that many small files do not reallocate for each.
-  if (changes_.capacity() < changes_.size() + facts)
-    changes_.reserve(std::max(changes_.size() + facts, 2 * changes_.capacity()));
+  // A power of two, as growing would reach: the rules that run after a load then append to
+  // the list without copying it at once (untouched capacity costs no memory), and many small
+  // files do not reallocate for each.
+  std::size_t capacity = 16;
+  while (capacity < changes_.size() + facts) capacity *= 2;
+  if (changes_.capacity() < capacity) changes_.reserve(capacity);
 }
 
 RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {

@@ -57,7 +57,7 @@ TEST_CASE("a bucket index reserved to a capacity that is no power of two stays c
   BucketIndex small;
   small.reserve(37);
   CHECK(small.capacity() == 47);
-  checkAgainstMap(small, 17);  // grows past its reserve, back to powers of two
+  checkAgainstMap(small, 17);  // grows past its reserve, by half each time
   CHECK(small.capacity() > 47);
   CHECK(small.capacity() * 4 >= small.size() * 5);
 }
