@@ -35,6 +35,7 @@ struct ParsedFacts {
 /// An upper bound on the facts of a text: each starts with '('. Sizes the stream once.
 std::size_t openingParentheses(std::string_view text) {
   std::size_t count = 0;
+  if (text.empty()) return count;  // memchr must not see a null pointer
   for (const char* at = text.data();
        const void* found = std::memchr(at, '(', text.data() + text.size() - at); ++count)
     at = static_cast<const char*>(found) + 1;

@@ -94,3 +94,11 @@ TEST_CASE("a fact text whose index hint is short still gives the state apply giv
   }
   CHECK(direct.takeChanges().size() == reference.takeChanges().size());
 }
+
+TEST_CASE("an empty fact text, or one of comments only, changes nothing") {
+  RelationalState state;
+  CHECK(applyFactText(state, std::string_view(), "empty.facts") == 0);
+  CHECK(applyFactText(state, "# only a comment (not a fact)\n\n", "comments.facts") == 0);
+  CHECK(state.size() == 0);
+  CHECK(state.pendingChanges() == 0);
+}
