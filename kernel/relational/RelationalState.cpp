@@ -23,10 +23,6 @@ RelationalState::RelationalState()
       tuples_(SlotTuple{&slots_}),
       identity_(nextIdentity++) {}
 
-BucketKey RelationalState::keyOf(IdSpan tuple, std::uint32_t position) {
-  return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
-}
-
 const RelationalState::Bucket* RelationalState::bucket(SymbolId predicate, std::uint32_t arity,
                                                        std::uint32_t position,
                                                        SymbolId symbol) const {
@@ -52,7 +48,7 @@ bool RelationalState::lookupIds(const std::vector<std::string>& tuple,
 RelationalState::~RelationalState() {
   for (std::size_t slot = 0; slot < slots_.size(); ++slot) {
     delete slots_[slot].fact.load(std::memory_order_relaxed);
-    if (slots_[slot].data != slots_[slot].inlineData) delete[] slots_[slot].data;
+    if (slots_[slot].arity > kInlineArity) delete[] slots_[slot].heapData();
   }
 }
 
@@ -81,7 +77,7 @@ Fact RelationalState::buildFact(SlotId slot) const {
   if (const Fact* built = s.fact.load(std::memory_order_acquire)) return *built;
   Fact fact;
   fact.symbols.reserve(s.arity);
-  for (std::uint32_t i = 0; i < s.arity; ++i) fact.symbols.push_back(symbols_->name(s.data[i]));
+  for (std::uint32_t i = 0; i < s.arity; ++i) fact.symbols.push_back(symbols_->name(s.data()[i]));
   return fact;
 }
 
@@ -149,6 +145,16 @@ bool RelationalState::insert(IdSpan tuple, relact::Params&& params, std::optiona
   return true;
 }
 
+void RelationalState::reserveFacts(std::size_t facts) {
+  tuples_.reserve(facts);
+  // A power of two, as growing would reach: the rules that run after a load then append to
+  // the list without copying it at once (untouched capacity costs no memory), and many small
+  // files do not reallocate for each.
+  std::size_t capacity = 16;
+  while (capacity < changes_.size() + facts) capacity *= 2;
+  if (changes_.capacity() < capacity) changes_.reserve(capacity);
+}
+
 RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {
   SlotId slot;
   if (!freeSlots_.empty()) {
@@ -161,8 +167,11 @@ RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {
   }
   Slot& s = slots_[slot];
   s.arity = tuple.size;
-  s.data = tuple.size <= kInlineArity ? s.inlineData : new SymbolId[2 * tuple.size];
-  std::copy(tuple.begin(), tuple.end(), s.data);
+  if (tuple.size > kInlineArity) {
+    SymbolId* block = new SymbolId[2 * tuple.size];
+    std::memcpy(s.inlineData, &block, sizeof block);
+  }
+  std::copy(tuple.begin(), tuple.end(), s.data());
   s.seq = nextSeq_++;
   return slot;
 }
@@ -170,8 +179,7 @@ RelationalState::SlotId RelationalState::allocateSlot(IdSpan tuple) {
 void RelationalState::releaseSlot(SlotId slot) {
   Slot& s = slots_[slot];
   delete s.fact.exchange(nullptr, std::memory_order_relaxed);
-  if (s.data != s.inlineData) delete[] s.data;
-  s.data = nullptr;
+  if (s.arity > kInlineArity) delete[] s.heapData();
   s.seq = 0;
   s.arity = 0;
   freeSlots_.push_back(slot);
@@ -179,10 +187,10 @@ void RelationalState::releaseSlot(SlotId slot) {
 
 void RelationalState::link(SlotId slot) {
   Slot& s = slots_[slot];
-  IdSpan tuple{s.data, s.arity};
+  IdSpan tuple{s.data(), s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
     auto [bucket, isNew] = buckets_.tryEmplace(keyOf(tuple, position));
-    s.data[s.arity + position] = static_cast<SymbolId>(bucket->size());
+    s.data()[s.arity + position] = static_cast<SymbolId>(bucket->size());
     bucket->push_back(slot);
     if (isNew && position == 0) {
       auto& predicates = predicatesByArity_[s.arity];
@@ -194,14 +202,14 @@ void RelationalState::link(SlotId slot) {
 
 void RelationalState::unlink(SlotId slot) {
   Slot& s = slots_[slot];
-  IdSpan tuple{s.data, s.arity};
+  IdSpan tuple{s.data(), s.arity};
   for (std::uint32_t position = 0; position < s.arity; ++position) {
     BucketKey key = keyOf(tuple, position);
     Bucket& b = *buckets_.find(key);
-    SymbolId index = s.data[s.arity + position];
+    SymbolId index = s.data()[s.arity + position];
     SlotId moved = b.back();
     b[index] = moved;
-    slots_[moved].data[slots_[moved].arity + position] = index;
+    slots_[moved].data()[slots_[moved].arity + position] = index;
     b.pop_back();
     if (b.empty()) buckets_.erase(key);
   }
@@ -262,7 +270,7 @@ void RelationalState::snapshotPending(SlotId slot) {
     change.slot = static_cast<std::uint32_t>(removedIds_.size());
     change.arity = s.arity;
     change.snapshot = kIdsCopied;
-    removedIds_.insert(removedIds_.end(), s.data, s.data + s.arity);
+    removedIds_.insert(removedIds_.end(), s.data(), s.data() + s.arity);
   }
   s.pendingAdd = kNone;
 }
@@ -296,7 +304,7 @@ std::vector<const Fact*> RelationalState::query(const FactPattern& pattern) cons
     if (ids[i] == kNoSymbol) return found;
   }
   forEachCandidate(ids.data(), arity, [&](SlotId slot) {
-    const SymbolId* tuple = slots_[slot].data;
+    const SymbolId* tuple = slots_[slot].data();
     for (std::uint32_t i = 0; i < arity; ++i)
       if (tuple[i] != tuple[pattern.firstPlaceOf(i)]) return true;
     const Fact& fact = factOf(slot);
@@ -359,7 +367,7 @@ std::vector<StateChange> RelationalState::takeChanges() {
       if (hasExtras(change.slot))
         out.push_back({change.op, buildFact(change.slot)});
       else
-        out.push_back({change.op, {batch, batch->add(s.data, s.arity)}});
+        out.push_back({change.op, {batch, batch->add(s.data(), s.arity)}});
     }
   }
   changes_.clear();
@@ -374,8 +382,11 @@ std::vector<RelationalState::SlotId> RelationalState::slotsInOrder() const {
   live.reserve(size());
   for (SlotId slot = 0; slot < slots_.size(); ++slot)
     if (slots_[slot].seq != 0) live.push_back(slot);
-  std::sort(live.begin(), live.end(),
-            [&](SlotId a, SlotId b) { return slots_[a].seq < slots_[b].seq; });
+  // Slots are taken in order until one is freed and reused: a state that only grew (a loaded
+  // file) is in order already, and checking is one pass instead of a sort.
+  auto earlier = [&](SlotId a, SlotId b) { return slots_[a].seq < slots_[b].seq; };
+  if (!std::is_sorted(live.begin(), live.end(), earlier))
+    std::sort(live.begin(), live.end(), earlier);
   return live;
 }
 

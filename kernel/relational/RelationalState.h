@@ -13,6 +13,7 @@
 // lazily built Fact of a slot, which is published with an atomic compare-and-swap.
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -104,7 +105,13 @@ class RelationalState {
   SlotId findSlot(IdSpan tuple) const { return tuples_.find(tuple); }
   /// A hint that `tuple` will be looked up or added soon: the lookup's memory is loaded now.
   void prefetch(IdSpan tuple) const { tuples_.prefetch(tuple); }
-  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data, slots_[slot].arity}; }
+  /// prefetch(), and the index entries an add or remove of `tuple` updates.
+  void prefetchChange(IdSpan tuple) const {
+    tuples_.prefetch(tuple);
+    for (std::uint32_t position = 0; position < tuple.size; ++position)
+      buckets_.prefetch(keyOf(tuple, position));
+  }
+  IdSpan tupleOf(SlotId slot) const { return {slots_[slot].data(), slots_[slot].arity}; }
   std::uint64_t seqOf(SlotId slot) const { return slots_[slot].seq; }
   /// The fact in `slot`, built on first request. Valid until that fact is removed.
   const Fact& factOf(SlotId slot) const;
@@ -125,6 +132,9 @@ class RelationalState {
   /// A hint before adding many facts: about `buckets` new index buckets will be made (a new
   /// symbol makes one), so the index is sized once instead of growing step by step.
   void reserveBuckets(std::size_t buckets) { buckets_.reserve(buckets_.size() + buckets); }
+  /// A hint before adding about `facts` new facts: the tuple table and the change events are
+  /// sized once (each doubling would touch fresh memory, copy and free the old block).
+  void reserveFacts(std::size_t facts);
   /// Live slots in the order their facts were added.
   std::vector<SlotId> slotsInOrder() const;
   /// The journal records structural changes (tuples added or removed) while enabled.
@@ -141,8 +151,18 @@ class RelationalState {
  private:
   static constexpr std::uint32_t kInlineArity = 3;
   struct Slot {
-    SymbolId* data = nullptr;  // arity ids, then arity positions in their buckets
-    std::uint64_t seq = 0;     // 0: a free slot
+    /// arity ids, then arity positions in their buckets: inline up to kInlineArity, else a heap
+    /// block whose pointer the inline words hold (48 bytes a slot, not 56 with a pointer).
+    SymbolId* data() { return arity <= kInlineArity ? inlineData : heapData(); }
+    const SymbolId* data() const {
+      return arity <= kInlineArity ? inlineData : heapData();
+    }
+    SymbolId* heapData() const {
+      SymbolId* block;
+      std::memcpy(&block, inlineData, sizeof block);
+      return block;
+    }
+    std::uint64_t seq = 0;  // 0: a free slot
     std::uint32_t arity = 0;
     std::uint32_t pendingAdd = 0xffffffffu;  // its change event still to copy the fact from here
     // Owned; null until asked for, unless the fact has parameters or a value (then it holds
@@ -150,6 +170,7 @@ class RelationalState {
     mutable std::atomic<Fact*> fact{nullptr};
     SymbolId inlineData[2 * kInlineArity];  // data for arity <= kInlineArity
   };
+  static_assert(sizeof(Slot) == 48, "a slot is 48 bytes: a file of 10^6 facts has 10^6 of them");
   static constexpr std::uint32_t kNone = 0xffffffffu;
   // A change event, materialised lazily: an Add copies the tuple from its slot in takeChanges(),
   // unless the fact changes first (then a snapshot is taken); a Remove keeps the removed tuple's
@@ -161,7 +182,9 @@ class RelationalState {
     std::uint32_t arity;     // Remove: of the removed tuple
     std::uint32_t snapshot;  // index in snapshots_ (the fact as it was then), or kNone
   };
-  static BucketKey keyOf(IdSpan tuple, std::uint32_t position);
+  static BucketKey keyOf(IdSpan tuple, std::uint32_t position) {
+    return {tuple.data[0], tuple.data[position], tuple.size << 16 | position};
+  }
   /// Converts a tuple of texts to ids without interning; false if a symbol is unknown.
   bool lookupIds(const std::vector<std::string>& tuple, std::vector<SymbolId>& ids) const;
   bool insert(IdSpan tuple, relact::Params&& params, std::optional<double> value);
@@ -181,7 +204,7 @@ class RelationalState {
     const StableArray<Slot>* slots;
     IdSpan operator()(SlotId slot) const {
       const Slot& s = (*slots)[slot];
-      return {s.data, s.arity};
+      return {s.data(), s.arity};
     }
   };
 
@@ -226,7 +249,7 @@ void RelationalState::forEachCandidate(const SymbolId* ids, std::uint32_t arity,
     if (!anyBound) smallest = bucket(predicate, arity, 0, predicate);
     if (!smallest) return true;
     for (SlotId slot : *smallest) {
-      const SymbolId* tuple = slots_[slot].data;
+      const SymbolId* tuple = slots_[slot].data();
       bool match = true;
       for (std::uint32_t i = 1; i < arity && match; ++i)
         match = ids[i] == kNoSymbol || ids[i] == tuple[i];
