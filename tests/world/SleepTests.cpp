@@ -10,22 +10,11 @@
 
 using namespace relact;
 using namespace relact::internal;
+using relact::test::box;
 
 namespace {
 
 constexpr double kEdge = 0.05;
-
-ObjectSpec box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& pos,
-               bool fixed) {
-  ObjectSpec o;
-  o.info.name = name;
-  o.info.shape.type = ShapeType::Box;
-  o.info.shape.size = size;
-  o.info.pose.translation() = pos;
-  o.info.fixed = fixed;
-  o.mass = 0.1;
-  return o;
-}
 
 /// A table and a tower of `count` 5 cm blocks b0 (bottom) ... at (x, y), 0.5 mm apart.
 WorldSpec towerOnTable(int count, double x = 0.0, double y = 0.0) {

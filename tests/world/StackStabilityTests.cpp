@@ -10,23 +10,12 @@
 
 using namespace relact;
 using namespace relact::internal;
+using relact::test::box;
 
 namespace {
 
 constexpr double kEdge = 0.05;  // m, the blocks of configs/world/blocks.yaml
 constexpr double kGap = 0.0005;
-
-ObjectSpec box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& pos,
-               bool fixed, double mass) {
-  ObjectSpec o;
-  o.info.name = name;
-  o.info.shape.type = ShapeType::Box;
-  o.info.shape.size = size;
-  o.info.pose.translation() = pos;
-  o.info.fixed = fixed;
-  o.mass = mass;
-  return o;
-}
 
 /// arm7 beside a table with `count` 5 cm blocks of 0.1 kg stacked in one tower, 0.5 mm apart.
 WorldSpec towerWorld(int count) {

@@ -12,6 +12,19 @@
 
 namespace relact::test {
 
+/// A box-shaped object at `pos`: fixed (a table, a shelf) or free with `mass` kg.
+inline internal::ObjectSpec box(const std::string& name, const Eigen::Vector3d& size,
+                                const Eigen::Vector3d& pos, bool fixed, double mass = 0.1) {
+  internal::ObjectSpec o;
+  o.info.name = name;
+  o.info.shape.type = ShapeType::Box;
+  o.info.shape.size = size;
+  o.info.pose.translation() = pos;
+  o.info.fixed = fixed;
+  o.mass = mass;
+  return o;
+}
+
 inline std::string robotPath(const std::string& name) {
   return std::string(RELACT_ROBOTS_DIR) + "/" + name;
 }
