@@ -23,9 +23,7 @@ TEST_CASE("In process: a segfault, abort, SIGFPE or exit() in a step writes the 
        {Case{"segv", "SIGSEGV", 139}, Case{"abort", "SIGABRT", 134}, Case{"fpe", "SIGFPE", 136},
         Case{"exit", "exit(3)", 3}}) {
     CAPTURE(c.fault);
-    fs::path dir = fs::temp_directory_path() /
-                   ("relact-fatal-" + std::string(c.fault) + "-" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    fs::path dir = relact::test::scratchDir("fatal-" + std::string(c.fault));
     fs::path scenario = dir / "crash.yaml";
     std::ofstream(scenario) << "facts: ['(Faulty f){ fault=\"" << c.fault
                             << "\" after=3 }', '(Timer bystander){ duration=10 }', '(noted)']\n";
@@ -52,8 +50,7 @@ TEST_CASE("In process: a segfault, abort, SIGFPE or exit() in a step writes the 
 }
 
 TEST_CASE("In process: exit() in configure is the activity's error; the kernel's own exit is not") {
-  fs::path dir = fs::temp_directory_path() / ("relact-exit-" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  fs::path dir = relact::test::scratchDir("exit");
   fs::path scenario = dir / "exit.yaml";
   std::ofstream(scenario) << "facts: ['(Timer bystander){ duration=0.05 }', '(Faulty f){ "
                              "fault=\"exit\" in=\"configure\" }']\n";

@@ -9,24 +9,15 @@
 #include "Subprocess.h"
 
 namespace fs = std::filesystem;
+using relact::test::scratchDir;
 using relact::test::readFile;
 using relact::test::runRelact;
-
-namespace {
-
-fs::path freshDir(const std::string& what) {
-  fs::path dir = fs::temp_directory_path() / ("relact-" + what + "-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-}  // namespace
 
 TEST_CASE("docs/isolation.md: its example scenario is the file it names, and it reaches its goal") {
   const std::string example = std::string(SOURCE_DIR) + "/configs/examples/isolated.yaml";
   CHECK(readFile(std::string(SOURCE_DIR) + "/docs/isolation.md").find(readFile(example)) !=
         std::string::npos);
-  fs::path dir = freshDir("isolated-example");
+  fs::path dir = scratchDir("isolated-example");
   auto r = runRelact({"run", example, "--quiet", "--final-state", (dir / "final.txt").string()});
   INFO(r.err);
   CHECK(r.exitCode == 0);
@@ -35,7 +26,7 @@ TEST_CASE("docs/isolation.md: its example scenario is the file it names, and it 
 }
 
 TEST_CASE("relact run --isolate TYPE: a crash in that type is a fact, the run goes on to its goal") {
-  fs::path dir = freshDir("isolate-flag");
+  fs::path dir = scratchDir("isolate-flag");
   fs::path scenario = dir / "crash.yaml";
   std::ofstream(scenario) << "facts: ['(Faulty f){ fault=\"segv\" after=2 }', '(Timer){ duration=0.2 }']\n"
                              "goal: '(conv Timer)'\n";
@@ -58,7 +49,7 @@ TEST_CASE("relact run --isolate TYPE: a crash in that type is a fact, the run go
 }
 
 TEST_CASE("Lockstep stays deterministic: the obstacle variant's event log is the same isolated") {
-  fs::path dir = freshDir("isolated-determinism");
+  fs::path dir = scratchDir("isolated-determinism");
   const std::string scenario = std::string(SOURCE_DIR) + "/configs/experiment/obstacle.yaml";
   std::string logs[2];
   for (int isolated = 0; isolated < 2; ++isolated) {

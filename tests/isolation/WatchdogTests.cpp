@@ -26,8 +26,7 @@ constexpr bool kSignalsReachASpinningThread = true;
 
 TEST_CASE("A hung step does not block Ctrl+C: the second one writes the final state, exits 130" *
           doctest::skip(!kSignalsReachASpinningThread)) {
-  fs::path dir = fs::temp_directory_path() / ("relact-watchdog-" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  fs::path dir = relact::test::scratchDir("watchdog");
   fs::path scenario = dir / "hang.yaml";
   std::ofstream(scenario) << "kernel: { rate_hz: 100, timeout: 60 }\n"
                              "facts: ['(Timer){ duration=0.05 }', '(Faulty f){ fault=\"loop\" after=20 }']\n";

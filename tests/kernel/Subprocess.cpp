@@ -33,6 +33,14 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
+std::string scratchDir(const std::string& what) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("relact-" + what + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
 Subprocess::Subprocess(const std::vector<std::string>& args)
     : outFile_(tempFile("out")), errFile_(tempFile("err")) {
   posix_spawn_file_actions_t actions;

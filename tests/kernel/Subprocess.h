@@ -31,6 +31,8 @@ class Subprocess {
 
 ProcessResult runRelact(const std::vector<std::string>& args);
 std::string readFile(const std::string& path);
+/// An empty folder `relact-WHAT-PID` under the temporary directory (made anew; the test removes it).
+std::string scratchDir(const std::string& what);
 /// Polls `path` until it contains `text`; false after timeoutSeconds.
 bool waitForText(const std::string& path, const std::string& text, double timeoutSeconds);
 
