@@ -38,17 +38,9 @@ void groupPairs(ContactData& data) {
 }
 
 SimTK::Vec3 boundingHalfExtent(const relact::Shape& s) {
-  switch (s.type) {
-    case relact::ShapeType::Box:
-      return SimTK::Vec3(s.size.x(), s.size.y(), s.size.z()) / 2;
-    case relact::ShapeType::Sphere:
-      return SimTK::Vec3(s.radius);
-    case relact::ShapeType::Cylinder:
-      return SimTK::Vec3(s.radius, s.radius, s.length / 2);
-    case relact::ShapeType::Capsule:
-      return SimTK::Vec3(s.radius, s.radius, s.length / 2 + s.radius);
-  }
-  return SimTK::Vec3(s.radius);
+  return SimTK::Vec3(relact::supportLocal(s, Eigen::Vector3d::UnitX()),
+                     relact::supportLocal(s, Eigen::Vector3d::UnitY()),
+                     relact::supportLocal(s, Eigen::Vector3d::UnitZ()));
 }
 
 std::vector<relact::ContactInfo> contactInfos(const ContactData& data,
@@ -195,8 +187,6 @@ void ContactForce::calcForce(const SimTK::State& state,
     if (!mayTouch(shape, ~pose * bodyPoses_[group.body].p(), group.reach)) continue;
     for (int i = group.first; i < group.first + group.count; ++i) applyPair(i, pose, bodyForces);
   }
-  data_.touching.insert(data_.touching.end(), data_.staticTouches.begin(),
-                        data_.staticTouches.end());
 }
 
 }  // namespace relact::internal

@@ -529,7 +529,11 @@ void SimWorld::Impl::updateSnapshot() {
       next.objects.push_back(objectAt(spec.objects[i].info, pose));
     }
   }
+  // The touches of the groups left unevaluated (asleep) are the same every step: readers get
+  // them here, not the force evaluation on every step.
   next.touching = contact.touching;
+  next.touching.insert(next.touching.end(), contact.staticTouches.begin(),
+                       contact.staticTouches.end());
   std::lock_guard<std::mutex> lock(snapshotMutex);
   snapshot = std::move(next);
 }
