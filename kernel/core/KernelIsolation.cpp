@@ -47,11 +47,12 @@ void Kernel::startWatchdog() {
     if (inPlugin)
       endRunFromPlugin(who, signal + " in " + what + " of " + who, signal + " in " + what,
                        128 + signum);
-    endRunFromPlugin("",
-                     signal + (onKernelThread ? " in the kernel's own code"
-                                              : " on an activity's thread") +
-                         ": the run ended; --isolate-all runs every activity in its own process",
-                     "", 128 + signum);
+    else
+      endRunFromPlugin("",
+                       signal + (onKernelThread ? " in the kernel's own code"
+                                                : " on an activity's thread") +
+                           ": the run ended; --isolate-all runs every activity in its own process",
+                       "", 128 + signum);
   });
 }
 

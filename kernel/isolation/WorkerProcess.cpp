@@ -7,7 +7,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -22,11 +21,6 @@ namespace relact::internal {
 namespace {
 
 constexpr int kChildChannelFd = 3;
-
-double wallNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 std::string seconds(double s) {
   char text[32];
@@ -131,7 +125,7 @@ bool WorkerProcess::call(const WireWriter& command, std::uint32_t instance, Call
     spin = 0;  // once per call: a long step is slept through
     if (slot.answered.load(std::memory_order_acquire) == seq) break;
     if (!reap()) return false;
-    double now = wallNow();
+    double now = steadySeconds();
     if (deadline < 0) deadline = now + timeoutSeconds - 0.002;
     if (now >= nextMemoryCheck) {
       nextMemoryCheck = now + 0.005;
@@ -290,7 +284,7 @@ void WorkerProcess::serveRequests() {
     awaitChange(slot.posted, slot.postedSleepers, served, 0.0, 0.01);
     std::uint32_t posted = slot.posted.load(std::memory_order_acquire);
     if (posted == served) {
-      double now = wallNow();
+      double now = steadySeconds();
       if (now >= nextCheck) {  // a worker thread may crash or grow between the kernel's calls
         nextCheck = now + 0.01;
         if (reap()) overMemory();
