@@ -5,6 +5,7 @@
 #include <deque>
 #include <filesystem>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/PluginLibrary.h"
 #include "relational/FactPattern.h"
@@ -52,17 +53,16 @@ bool mayWarn(const std::string& predicate, const std::vector<std::string>& types
 std::vector<std::string> unreadActivityLikeFacts(const Scenario& scenario,
                                                  const std::vector<std::string>& types) {
   const std::vector<FactPattern> read = readers(scenario);
-  std::vector<std::string> warnings, warned;
+  std::vector<std::string> warnings;
+  std::unordered_set<std::string> warned;
+  // `w` has a predicate that passed mayWarn.
   auto consider = [&](const FactPattern& w) {
-    if (!w.predicate()) return;
     const std::string& predicate = *w.predicate();
-    if (!mayWarn(predicate, types)) return;
     // Whether some reader can match the fact for some binding of the rules' variables.
     if (std::any_of(read.begin(), read.end(), [&](const FactPattern& r) { return r.canUnify(w); }))
       return;
     const std::string text = w.fact().tupleString();
-    if (std::find(warned.begin(), warned.end(), text) != warned.end()) return;
-    warned.push_back(text);
+    if (!warned.insert(text).second) return;
     const std::string guess = closestName(predicate, types);
     warnings.push_back(scenario.file + ": " + text + " starts no activity: no activity type '" +
                        predicate + "' is loaded" +
@@ -77,7 +77,8 @@ std::vector<std::string> unreadActivityLikeFacts(const Scenario& scenario,
     if (fresh) it->second = mayWarn(f.symbols.front(), types);
     if (it->second) consider(FactPattern(f));
   }
-  for (const FactPattern& w : writtenFacts(scenario)) consider(w);
+  for (const FactPattern& w : writtenFacts(scenario))
+    if (w.predicate() && mayWarn(*w.predicate(), types)) consider(w);
   return warnings;
 }
 

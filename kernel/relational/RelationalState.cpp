@@ -355,12 +355,13 @@ std::vector<StateChange> RelationalState::takeChanges() {
   batch->starts.reserve(changes_.size() + 1);
   batch->ids.reserve(pendingIds_);
   for (const PendingChange& change : changes_) {
-    if (change.snapshot == kIdsCopied) {
+    // A removed fact, or one that went before the events were taken: its ids were copied.
+    const bool idsCopied =
+        change.snapshot == kIdsCopied || (change.snapshot == kNone && change.op == ChangeOp::Remove);
+    if (idsCopied) {
       out.push_back({change.op, {batch, batch->add(removedIds_.data() + change.slot, change.arity)}});
     } else if (change.snapshot != kNone) {
       out.push_back({change.op, std::move(snapshots_[change.snapshot])});
-    } else if (change.op == ChangeOp::Remove) {
-      out.push_back({change.op, {batch, batch->add(removedIds_.data() + change.slot, change.arity)}});
     } else {
       Slot& s = slots_[change.slot];
       s.pendingAdd = kNone;
